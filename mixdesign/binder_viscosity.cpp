@@ -106,9 +106,10 @@ double viscosity_from_dsr(double gstar_pa, double phase_angle_deg) {
   return gstar_pa / 10.0 * std::pow(1.0 / s, 4.8628) * pa_s_per_cp;
 }
 
-BinderModulus binder_modulus_from_a_vts(const AVts& p, double temperature_k, double frequency_hz) {
-  require_positive("frequency", frequency_hz);
-  const double fs = frequency_hz;
+BinderModulus binder_modulus_from_a_vts(const AVts& p, double temperature_k,
+                                        double shear_frequency_hz) {
+  require_positive("frequency", shear_frequency_hz);
+  const double fs = shear_frequency_hz;
   const double a = 0.9699 * std::pow(fs, -0.0527) * p.a;
   const double vts = 0.9668 * std::pow(fs, -0.0575) * p.vts;
   const double eta_cp =
@@ -120,11 +121,22 @@ BinderModulus binder_modulus_from_a_vts(const AVts& p, double temperature_k, dou
     throw InputError("temperature",
                      fmt::format("{} C at {} Hz is outside the binder model's range (phase angle "
                                  "{} degrees)",
-                                 math::units::k_to_c(temperature_k), frequency_hz, delta));
+                                 math::units::k_to_c(temperature_k), shear_frequency_hz, delta));
   b.phase_angle_deg = std::min(delta, 90.0);
   const double s = std::sin(b.phase_angle_deg * pi / 180.0);
   b.modulus_pa = 0.0051 * fs * eta_cp * std::pow(s, 7.1542 - 0.4929 * fs + 0.0211 * fs * fs);
   return b;
+}
+
+double shear_frequency_for_loading(double loading_frequency_hz) {
+  require_positive("frequency", loading_frequency_hz);
+  return loading_frequency_hz / (2.0 * pi);
+}
+
+BinderModulus binder_modulus_at_loading(const AVts& p, double temperature_k,
+                                        double loading_frequency_hz) {
+  return binder_modulus_from_a_vts(p, temperature_k,
+                                   shear_frequency_for_loading(loading_frequency_hz));
 }
 
 } // namespace mixdem::mix

@@ -40,6 +40,16 @@ struct BinderModulus {
   double modulus_pa = 0;
   double phase_angle_deg = 0;
 };
-BinderModulus binder_modulus_from_a_vts(const AVts& p, double temperature_k, double frequency_hz);
+// At the model's own shear frequency fs (Hz, the DSR frequency of its calibration).
+BinderModulus binder_modulus_from_a_vts(const AVts& p, double temperature_k,
+                                        double shear_frequency_hz);
+
+// The binder seen by a mixture loaded at fc (Hz): the Bari-Witczak relation at fs = fc / (2 pi),
+// the MEPDG's conversion of the axial loading frequency for the 2006 models. Over the AMPT range
+// (0.1-25 Hz, fs 0.016-4 Hz) |G*| then rises with frequency; read at fs = fc the formula's
+// exponent turns |G*| down above 10 Hz (docs/seed-notes.md, "Level-3 binder above 10 Hz").
+double shear_frequency_for_loading(double loading_frequency_hz);
+BinderModulus binder_modulus_at_loading(const AVts& p, double temperature_k,
+                                        double loading_frequency_hz);
 
 } // namespace mixdem::mix

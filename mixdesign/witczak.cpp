@@ -25,7 +25,18 @@ void check(const WitczakGradation& g, double va, double vbeff) {
   require_open_percent("air_voids", va);
   require_open_percent("effective_binder_volume", vbeff);
 }
+double retained_on(const Gradation& g, double opening_mm) {
+  const SievePassing& top = g.points().front(); // largest sieve
+  if (!g.has_sieve(opening_mm) && opening_mm > top.opening_mm && top.percent_passing >= 100.0)
+    return 0.0;
+  return 100.0 - g.passing(opening_mm, "the Witczak models");
+}
 } // namespace
+
+WitczakGradation witczak_gradation(const Gradation& g) {
+  return {g.passing(0.075, "the Witczak models"), retained_on(g, 4.75), retained_on(g, 9.5),
+          retained_on(g, 19.0)};
+}
 
 double witczak1999_modulus(const Witczak1999Input& in) {
   const WitczakGradation& g = in.gradation;

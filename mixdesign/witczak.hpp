@@ -4,6 +4,8 @@
 //
 // Gradation terms, percent by weight of aggregate: passing_0075 = rho_200 (passing 0.075 mm);
 // retained_* = cumulative percent retained on 4.75 mm (rho_4), 9.5 mm (rho_38), 19 mm (rho_34).
+#include "mixdesign/gradation.hpp"
+
 namespace mixdem::mix {
 
 struct WitczakGradation {
@@ -12,6 +14,10 @@ struct WitczakGradation {
   double retained_95 = 0;
   double retained_19 = 0;
 };
+
+// The four terms from a measured gradation. A sieve above the largest one measured retains
+// nothing when that one passes 100 %; any other missing sieve is an InputError naming it.
+WitczakGradation witczak_gradation(const Gradation& g);
 
 // Witczak 1999 (Andrei, Witczak and Mirza), seed eq. (2.15), implemented in the psi form the seed
 // prints (intercept 3.750063; the 10^5 psi form of other sources has -1.249937 = 3.750063 - 5).

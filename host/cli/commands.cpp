@@ -16,6 +16,7 @@ std::vector<Command> register_commands(CLI::App& app) {
   c.push_back(register_mastercurve(app));
   c.push_back(register_flownumber(app));
   c.push_back(register_compaction(app));
+  c.push_back(register_witczak(app));
 
 #if defined(MIXDEM_WITH_DEM)
   // DEM engine.

@@ -18,6 +18,5 @@ Command register_hirsch(CLI::App& app);
 Command register_mastercurve(CLI::App& app);
 Command register_flownumber(CLI::App& app);
 Command register_compaction(CLI::App& app);
-Command register_measure(CLI::App& app);
-Command register_pack(CLI::App& app);
+Command register_witczak(CLI::App& app); // host/cli/witczak_command.cpp
 } // namespace mixdem::cli

@@ -183,7 +183,7 @@ void read_binder(const io::DeckTable& root, mix::DesignInput& d) {
       o.a_vts = under(b, "grade", [&] { return mix::mepdg_a_vts(grade); });
       o.description = fmt::format(
           "{}: MEPDG level-3 A-VTS defaults (A = {}, VTS = {}; NCHRP 1-37A Part 2 Ch. 2 Table "
-          "2.2.10), |G*| and delta by Bari and Witczak (2006)",
+          "2.2.10), |G*| and delta by Bari and Witczak (2006) at fs = f/(2 pi)",
           grade, o.a_vts.a, o.a_vts.vts);
     }
   } else if (model == "dsr") {

@@ -129,7 +129,7 @@ std::optional<BinderFn> binder_section(const MastercurveOptions& o, Report& rep,
             ? fmt::format(", phase angle RMSE {:.2f} deg", *fit.phase_angle_rmse_deg)
             : std::string());
     const mix::BinderMasterCurve curve = fit.curve;
-    fn = [curve](double t, double f) { return mix::evaluate(curve, t, f); };
+    fn = [curve](double temperature_k, double f) { return mix::evaluate(curve, temperature_k, f); };
   } else {
     mix::AVts p;
     std::string label;
@@ -143,9 +143,9 @@ std::optional<BinderFn> binder_section(const MastercurveOptions& o, Report& rep,
     }
     b = {{"source", "a-vts"}, {"a", p.a}, {"vts", p.vts}, {"label", label}};
     rep.text += fmt::format("Binder: A {:.4f}, VTS {:.4f} ({}), |G*| and delta by Bari-Witczak "
-                            "(2006)\n",
+                            "(2006) at shear frequency f/(2 pi)\n",
                             p.a, p.vts, label);
-    fn = [p](double t, double f) { return mix::binder_modulus_from_a_vts(p, t, f); };
+    fn = [p](double t, double f) { return mix::binder_modulus_at_loading(p, t, f); };
   }
   nlohmann::json grid = nlohmann::json::array();
   rep.text += "  T (C)   f (Hz)    |G*| (kPa)   delta (deg)\n";

@@ -123,15 +123,18 @@ TEST(MastercurveCli, Table93Sigmoid) {
 TEST(MastercurveCli, PgGradeThroughHirsch) {
   const nlohmann::json j =
       json_of(run_mixdem("mastercurve --pg-grade 'PG 64-28' --vma 18.4 --vfa 78.3 "
-                         "--preset field-virgin --at 64C:1.5915Hz --json"));
-  const auto b = mixdem::mix::binder_modulus_from_a_vts(mixdem::mix::mepdg_a_vts("PG 64-28"),
+                         "--preset field-virgin --at 64C:10Hz --json"));
+  const auto b = mixdem::mix::binder_modulus_at_loading(mixdem::mix::mepdg_a_vts("PG 64-28"),
                                                         mixdem::math::units::c_to_k(21.1), 10.0);
   EXPECT_NEAR(j["binder"]["ampt_grid"][7]["gstar_pa"].get<double>() / b.modulus_pa, 1.0, 1e-9);
   // The A-VTS binder is no CAM curve, so one sigmoid only approximates Hirsch over it (log R2
-  // 0.988).
-  EXPECT_GT(j["mixture"]["log_r2"].get<double>(), 0.98);
+  // 0.998 with the fs = fc/(2 pi) reading; 0.988 when fs = fc bent |G*| down above 10 Hz).
+  EXPECT_GT(j["mixture"]["log_r2"].get<double>(), 0.995);
   ASSERT_EQ(j["at"].size(), 1u);
+  // Loading at 10 Hz reads the binder at fs = 10/(2 pi) Hz = 10 rad/s, the Superpave DSR condition:
+  // at its high PG temperature the binder sits above the 1.0 kPa |G*|/sin(delta) limit.
   EXPECT_GT(j["at"][0]["gstar_pa"].get<double>(), 1000.0);
+  EXPECT_LT(j["at"][0]["gstar_pa"].get<double>(), 5000.0);
 }
 
 TEST(MastercurveCli, DsrFitAndCsv) {

@@ -106,14 +106,37 @@ TEST(BinderMasterCurve, CamAtCrossover) {
   EXPECT_NEAR(lo.phase_angle_deg, 90.0, 0.01);
 }
 
-// A limit of the Bari-Witczak binder formula, pinned so it is not mistaken for a bug: its exponent
-// 7.1542 - 0.4929 fs + 0.0211 fs^2 is least at fs = 11.7 Hz and is 8.02 at 25 Hz against 4.33 at
-// 10 Hz, so above about 10 Hz the level-3 |G*| falls with frequency (docs/seed-notes.md).
-TEST(BinderViscosity, LevelThreeModulusFallsAboveTenHz) {
+// A limit of the Bari-Witczak binder formula itself: its exponent 7.1542 - 0.4929 fs + 0.0211 fs^2
+// is least at fs = 11.7 Hz and is 8.02 at 25 Hz against 4.33 at 10 Hz, so read at fs = 25 Hz the
+// level-3 |G*| falls below its 10 Hz value (docs/seed-notes.md).
+TEST(BinderViscosity, LevelThreeFormulaFallsAboveTenHzShearFrequency) {
   const AVts p = mepdg_a_vts("PG 64-28");
   const double t = c_to_k(4.4);
   EXPECT_GT(binder_modulus_from_a_vts(p, t, 10.0).modulus_pa,
             binder_modulus_from_a_vts(p, t, 5.0).modulus_pa);
   EXPECT_LT(binder_modulus_from_a_vts(p, t, 25.0).modulus_pa,
             binder_modulus_from_a_vts(p, t, 10.0).modulus_pa);
+}
+
+// The chosen reading: a mixture loaded at fc sees the binder at fs = fc / (2 pi). Over the whole
+// AMPT grid (4.4-54.4 C, 0.1-25 Hz) |G*| then rises with frequency and delta falls, as a
+// thermorheologically simple binder must; at 25 Hz the value is the formula's at 3.979 Hz.
+TEST(BinderViscosity, LoadingFrequencyReadingRisesOverAmptRange) {
+  const AVts p = mepdg_a_vts("PG 64-28");
+  EXPECT_NEAR(shear_frequency_for_loading(25.0), 3.9788736, 1e-6);
+  EXPECT_DOUBLE_EQ(
+      binder_modulus_at_loading(p, c_to_k(21.1), 25.0).modulus_pa,
+      binder_modulus_from_a_vts(p, c_to_k(21.1), 25.0 / (2.0 * 3.14159265358979323846)).modulus_pa);
+  for (double t_c : {4.4, 21.1, 37.8, 54.4}) {
+    double previous_modulus = 0.0, previous_delta = 91.0;
+    for (double f : {0.1, 0.5, 1.0, 5.0, 10.0, 25.0}) {
+      const BinderModulus b = binder_modulus_at_loading(p, c_to_k(t_c), f);
+      EXPECT_GT(b.modulus_pa, previous_modulus) << t_c << " C, " << f << " Hz";
+      EXPECT_LT(b.phase_angle_deg, previous_delta) << t_c << " C, " << f << " Hz";
+      previous_modulus = b.modulus_pa;
+      previous_delta = b.phase_angle_deg;
+    }
+  }
+  EXPECT_EQ(input_error([&] { binder_modulus_at_loading(p, 300.0, -1.0); }),
+            "frequency: must be > 0, got -1");
 }
