@@ -18,11 +18,23 @@ setup() {
   if [ "${1:-}" = no-dem ]; then MIXDEM_NO_KOKKOS=1 scripts/setup-deps.sh; else scripts/setup-deps.sh; fi
 }
 
+# ccache, when installed, shares objects between the release, no-dem and later builds: the
+# presets differ only in their build/<preset>/ include paths, which the hash ignores (the included
+# files' contents are still hashed), so the no-dem tree compiles from the release tree's objects.
+use_ccache() {
+  command -v ccache >/dev/null || return 0
+  export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
+  export CMAKE_C_COMPILER_LAUNCHER="${CMAKE_C_COMPILER_LAUNCHER:-ccache}"
+  export CCACHE_DIR="${CCACHE_DIR:-$MIXDEM_CACHE/ccache}" CCACHE_BASEDIR="$root"
+  export CCACHE_IGNOREOPTIONS="-I$root/build/*"
+}
+
 # build <preset> [targets...]: quiet unless it fails.
 build() {
   local preset=$1; shift
   local log="build/$preset.log"
   mkdir -p build
+  use_ccache
   if [ ! -f "build/$preset/build.ninja" ]; then
     cmake --preset "$preset" >"$log" 2>&1 || { cat "$log"; echo "mixdem.sh: configuring $preset failed" >&2; exit 1; }
   fi
