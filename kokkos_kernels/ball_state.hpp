@@ -18,13 +18,16 @@ using ScalarView = Kokkos::View<double*, ExecSpace>;
 using IndexView = Kokkos::View<int*, ExecSpace>;
 using StateView = Kokkos::View<double**, Kokkos::LayoutRight, ExecSpace>; // rows: contacts
 
-enum Fixity : int { FreeMotion = 0, FixedTranslation = 1, FixedRotation = 2 };
+// A clump's pebble carries all three bits: the force pass leaves its motion alone and the clump
+// pass (clump/clump_pass.hpp) moves it with its body.
+enum Fixity : int { FreeMotion = 0, FixedTranslation = 1, FixedRotation = 2, ClumpPebble = 4 };
 
 struct BallViews {
   Vec3View position, velocity, angular_velocity, force, moment, position_at_build;
   ScalarView radius, mass, inertial_mass,
       inertia; // inertial_* differ from true under density scaling
   IndexView material, fixity, tag, level;
+  IndexView clump; // clump index of a pebble, -1 for a free ball (empty: no clumps)
   Kokkos::View<std::int64_t*, ExecSpace> user_id;
   // Per-ball contact statistics written by the force pass (sum and max of |F_c|, count).
   ScalarView contact_force_sum, contact_force_max;

@@ -6,6 +6,7 @@
 #include "host/dem/engine.hpp"
 #include "host/dem/simulation.hpp"
 #include "host/io/hdf5_file.hpp"
+#include "kokkos_kernels/clump/clump_pass.hpp"
 #include "math/error.hpp"
 
 #include <cstdint>
@@ -148,6 +149,23 @@ void Simulation::save_checkpoint(const std::string& path,
                               m.density_scaling ? 1.0 : 0.0},
           {4});
 
+  if (!m.clump_shapes.empty()) {
+    std::vector<std::int64_t> offsets{0};
+    std::vector<double> pebbles, scalars;
+    for (const ClumpShape& shape : m.clump_shapes) {
+      for (std::size_t p = 0; p < shape.pebble_radius.size(); ++p) {
+        const math::Vec3& c = shape.pebble_centre[p];
+        pebbles.insert(pebbles.end(), {c.x, c.y, c.z, shape.pebble_radius[p]});
+      }
+      offsets.push_back(static_cast<std::int64_t>(pebbles.size() / 4));
+      const math::Vec3& i = shape.principal_inertia_per_density;
+      scalars.insert(scalars.end(), {shape.volume, i.x, i.y, i.z});
+    }
+    w.write("model/clump_shapes/offsets", offsets, {offsets.size()});
+    w.write("model/clump_shapes/pebbles", pebbles, {pebbles.size() / 4, 4});
+    w.write("model/clump_shapes/scalars", scalars, {m.clump_shapes.size(), 4});
+  }
+
   w.write("engine/counters", std::vector<std::int64_t>{e.cycle, e.builds, e.need_rebuild ? 1 : 0},
           {3});
   w.write("engine/times", std::vector<double>{e.time, e.dt, e.dt_critical}, {3});
@@ -171,6 +189,23 @@ void Simulation::save_checkpoint(const std::string& path,
   put(w, "balls/contact_force_sum", b.contact_force_sum);
   put(w, "balls/contact_force_max", b.contact_force_max);
   put(w, "balls/contact_count", b.contact_count);
+  put(w, "balls/clump", b.clump);
+  const ClumpViews& cv = e.clumps;
+  if (cv.size() > 0) {
+    put(w, "clumps/position", cv.position);
+    put(w, "clumps/velocity", cv.velocity);
+    put(w, "clumps/orientation", cv.orientation);
+    put(w, "clumps/angular_momentum", cv.angular_momentum);
+    put(w, "clumps/inertia", cv.inertia);
+    put(w, "clumps/mass", cv.mass);
+    put(w, "clumps/inertial_mass", cv.inertial_mass);
+    put(w, "clumps/force", cv.force);
+    put(w, "clumps/torque", cv.torque);
+    put(w, "clumps/shape", cv.shape);
+    put(w, "clumps/scale", cv.scale);
+    put(w, "clumps/material", cv.material);
+    put(w, "clumps/user_id", cv.user_id);
+  }
   if (e.list.offsets.extent(0) > 0) {
     put(w, "contacts/offsets", e.list.offsets);
     put(w, "contacts/neighbors", e.list.neighbors);
@@ -228,6 +263,24 @@ Simulation Simulation::restart(const std::string& checkpoint_path) {
   if (scalars.at(2) > 0.0) m.time_step = scalars.at(2);
   m.density_scaling = scalars.at(3) != 0.0;
 
+  if (r.has("model/clump_shapes")) {
+    const std::vector<std::int64_t> offsets = r.read_int("model/clump_shapes/offsets");
+    const std::vector<double> pebbles = r.read_double("model/clump_shapes/pebbles");
+    const std::vector<double> shape_scalars = r.read_double("model/clump_shapes/scalars");
+    for (std::size_t k = 0; k + 1 < offsets.size(); ++k) {
+      ClumpShape shape;
+      for (auto q = static_cast<std::size_t>(offsets[k]);
+           q < static_cast<std::size_t>(offsets[k + 1]) && 4 * q + 3 < pebbles.size(); ++q) {
+        shape.pebble_centre.push_back({pebbles[4 * q], pebbles[4 * q + 1], pebbles[4 * q + 2]});
+        shape.pebble_radius.push_back(pebbles[4 * q + 3]);
+      }
+      shape.volume = shape_scalars.at(4 * k);
+      shape.principal_inertia_per_density = {
+          shape_scalars.at(4 * k + 1), shape_scalars.at(4 * k + 2), shape_scalars.at(4 * k + 3)};
+      m.clump_shapes.push_back(shape);
+    }
+  }
+
   // Particles in construction (tag) order, for the constructor's validation and derived tables.
   const std::vector<double> x = r.read_double("balls/position");
   const std::vector<double> radius = r.read_double("balls/radius");
@@ -252,6 +305,37 @@ Simulation Simulation::restart(const std::string& checkpoint_path) {
         const double length = m.domain_max[k] - m.domain_min[k];
         p.position[t][k] -= length * std::floor((p.position[t][k] - m.domain_min[k]) / length);
       }
+  }
+  // Clumps: poses for the constructor (which places their pebbles again, with the same tags);
+  // the saved state then replaces the derived one.
+  const bool has_clumps = r.has("clumps");
+  if (r.has("balls/clump")) {
+    const std::vector<std::int64_t> clump = r.read_int("balls/clump");
+    if (clump.size() != n) throw InputError(checkpoint_path, "ball arrays differ in length");
+    for (std::size_t i = 0; i < n; ++i)
+      p.clump[static_cast<std::size_t>(tag[i])] = static_cast<int>(clump[i]);
+  }
+  if (has_clumps) {
+    const std::vector<double> cx = r.read_double("clumps/position");
+    const std::vector<double> cq = r.read_double("clumps/orientation");
+    const std::vector<std::int64_t> shape = r.read_int("clumps/shape");
+    const std::vector<double> scale = r.read_double("clumps/scale");
+    const std::vector<std::int64_t> material_of = r.read_int("clumps/material");
+    const std::vector<std::int64_t> cid = r.read_int("clumps/user_id");
+    const std::size_t nc = cid.size();
+    if (cx.size() != 3 * nc || cq.size() != 4 * nc || shape.size() != nc || scale.size() != nc ||
+        material_of.size() != nc)
+      throw InputError(checkpoint_path, "clump arrays differ in length");
+    for (std::size_t k = 0; k < nc; ++k) {
+      ClumpBody c;
+      c.id = cid[k];
+      c.shape = static_cast<int>(shape[k]);
+      c.scale = scale[k];
+      c.material = static_cast<int>(material_of[k]);
+      c.position = {cx[3 * k], cx[3 * k + 1], cx[3 * k + 2]};
+      c.orientation = {cq[4 * k], cq[4 * k + 1], cq[4 * k + 2], cq[4 * k + 3]};
+      p.clumps.push_back(c);
+    }
   }
   Simulation sim(m, p);
   Engine& e = *sim.m_engine;
@@ -293,6 +377,21 @@ Simulation Simulation::restart(const std::string& checkpoint_path) {
   b.contact_force_sum = get(r, "balls/contact_force_sum", b.contact_force_sum, n);
   b.contact_force_max = get(r, "balls/contact_force_max", b.contact_force_max, n);
   b.contact_count = get(r, "balls/contact_count", b.contact_count, n);
+  if (r.has("balls/clump")) b.clump = get(r, "balls/clump", b.clump, n);
+  index_balls_by_tag(b.tag, e.index_of_tag);
+  if (has_clumps) {
+    ClumpViews& cv = e.clumps;
+    const auto nc = static_cast<std::size_t>(cv.size());
+    cv.position = get(r, "clumps/position", cv.position, nc);
+    cv.velocity = get(r, "clumps/velocity", cv.velocity, nc);
+    cv.orientation = get(r, "clumps/orientation", cv.orientation, nc);
+    cv.angular_momentum = get(r, "clumps/angular_momentum", cv.angular_momentum, nc);
+    cv.inertia = get(r, "clumps/inertia", cv.inertia, nc);
+    cv.mass = get(r, "clumps/mass", cv.mass, nc);
+    cv.inertial_mass = get(r, "clumps/inertial_mass", cv.inertial_mass, nc);
+    cv.force = get(r, "clumps/force", cv.force, nc);
+    cv.torque = get(r, "clumps/torque", cv.torque, nc);
+  }
   if (r.has("contacts")) {
     e.list.offsets =
         get(r, "contacts/offsets", IndexView("mixdem::NeighborList::offsets", 0), n + 1);

@@ -1,12 +1,14 @@
 #include "host/dem/engine.hpp"
 
 #include "host/dem/contact_stiffness.hpp"
+#include "kokkos_kernels/clump/clump_pass.hpp"
 #include "kokkos_kernels/contact/hertz_mindlin_law.hpp"
 #include "kokkos_kernels/contact/linear_law.hpp"
 #include "kokkos_kernels/neighbor/spatial_order.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace mixdem::dem {
@@ -67,6 +69,8 @@ BallViews allocate_balls(int n) {
   b.fixity = IndexView("mixdem::Engine::fixity", n);
   b.tag = IndexView("mixdem::Engine::tag", n);
   b.level = IndexView("mixdem::Engine::level", n);
+  b.clump = IndexView("mixdem::Engine::clump", n);
+  Kokkos::deep_copy(b.clump, -1);
   b.user_id = Kokkos::View<std::int64_t*, ExecSpace>("mixdem::Engine::user_id", n);
   b.contact_force_sum = ScalarView("mixdem::Engine::contact_force_sum", n);
   b.contact_force_max = ScalarView("mixdem::Engine::contact_force_max", n);
@@ -118,6 +122,7 @@ void Engine::rebuild() {
   b.fixity = permuted(balls.fixity, old_of_new);
   b.tag = permuted(balls.tag, old_of_new);
   b.level = permuted(balls.level, old_of_new);
+  b.clump = permuted(balls.clump, old_of_new);
   b.user_id = permuted(balls.user_id, old_of_new);
   b.contact_force_sum = permuted(balls.contact_force_sum, old_of_new);
   b.contact_force_max = permuted(balls.contact_force_max, old_of_new);
@@ -128,6 +133,8 @@ void Engine::rebuild() {
   wall_contacts.state = permuted(wall_contacts.state, old_of_new);
   wall_contacts.force = permuted(wall_contacts.force, old_of_new);
   wall_contacts.active = permuted(wall_contacts.active, old_of_new);
+  index_balls_by_tag(balls.tag, index_of_tag);
+  wrap_clump_centres(clumps, p);
 
   NeighborList fresh;
   builder.build(balls, fresh, law->state_size());
@@ -145,7 +152,9 @@ void Engine::step() {
     next.velocity = Vec3View("mixdem::Engine::velocity", size());
     next.angular_velocity = Vec3View("mixdem::Engine::angular_velocity", size());
   }
-  const double worst = law->run(*this);
+  double worst = law->run(*this);
+  if (clumps.size() > 0)
+    worst = std::max(worst, advance_clumps(clumps, balls, next, index_of_tag, box, motion));
   std::swap(balls.position, next.position);
   std::swap(balls.velocity, next.velocity);
   std::swap(balls.angular_velocity, next.angular_velocity);

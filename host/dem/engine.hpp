@@ -4,6 +4,7 @@
 #include "host/dem/model.hpp"
 #include "host/dem/simulation.hpp"
 #include "kokkos_kernels/ball_state.hpp"
+#include "kokkos_kernels/clump/clump_state.hpp"
 #include "kokkos_kernels/contact/force_pass.hpp"
 #include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/neighbor/neighbor_list.hpp"
@@ -41,6 +42,9 @@ struct Engine {
   PeriodicBox box;
   MotionParams motion;
   std::unique_ptr<LawPass> law;
+  ClumpViews clumps;      // rigid clumps; their pebbles are balls (host/dem/clump_setup.hpp)
+  IndexView index_of_tag; // ball index of each tag, refreshed at every reorder
+  std::vector<ClumpBody> clump_bodies; // as constructed: shape, scale, material per clump
   double skin = 0.0;
   double dt = 0.0;
   double dt_critical = 0.0;
@@ -56,6 +60,13 @@ struct Engine {
   void step();
   void locate_fault() const; // throws SimulationFault naming the ball
 };
+
+// Density scaling: factor on a body's inertia that brings its critical step body_dt up to the
+// largest ball's (1 without density scaling).
+inline double inertia_scale(const Engine& e, double body_dt) {
+  return e.model.density_scaling ? (e.dt_largest_ball / body_dt) * (e.dt_largest_ball / body_dt)
+                                 : 1.0;
+}
 
 // Allocates ball Views for n balls (labels mixdem::Engine::*).
 BallViews allocate_balls(int n);

@@ -33,6 +33,17 @@ struct Wall {
   int material = 0;
 };
 
+// A rigid clump's shape (seed 9.2.2) as the engine uses it: pebbles in the body principal frame
+// (centre of mass at the origin, principal axes along x, y, z), the volume of their union and its
+// principal moments per unit density (host/shape computes both, mass_properties.hpp), at scale 1.
+struct ClumpShape {
+  std::string name;
+  std::vector<math::Vec3> pebble_centre;    // m, body frame
+  std::vector<double> pebble_radius;        // m
+  double volume = 0.0;                      // m^3 of the union, not the sum of pebbles
+  math::Vec3 principal_inertia_per_density; // m^5
+};
+
 struct Model {
   ContactLaw law = ContactLaw::HertzMindlin;
   std::vector<Material> materials; // balls and walls index into this
@@ -44,6 +55,7 @@ struct Model {
   double time_step_safety = 0.2;   // fraction of the critical (Rayleigh / oscillator) time step
   std::optional<double> time_step; // explicit dt [s]; refused if above the critical one
   bool density_scaling = false;    // quasi-static: scaled inertia, marked non-physical time
+  std::vector<ClumpShape> clump_shapes; // ParticleSet::clumps index into this
 };
 
 } // namespace mixdem::dem

@@ -1,8 +1,10 @@
 #include "host/dem/simulation.hpp"
 
+#include "host/dem/clump_setup.hpp"
 #include "host/dem/contact_stiffness.hpp"
 #include "host/dem/engine.hpp"
 #include "host/dem/kokkos_session.hpp"
+#include "kokkos_kernels/clump/clump_pass.hpp"
 #include "math/error.hpp"
 
 #include <fmt/format.h>
@@ -72,9 +74,15 @@ template <class V> auto host_copy(const V& v) {
 }
 
 // Critical time step per ball and for the run (seed 4.1); sets dt_critical and dt from the
-// engine's model. An explicit model time step above the critical one is refused.
-std::vector<double> derive_time_step(Engine& e, const std::vector<double>& radius,
-                                     const std::vector<int>& material) {
+// engine's model. An explicit model time step above the critical one is refused. A pebble
+// (clump_of_ball >= 0) takes its clump's step (clump_setup.hpp), so clumps, not their pebbles
+// as free spheres, bound the step and set their density scaling.
+struct BodySteps {
+  std::vector<double> ball, clump;
+};
+BodySteps derive_time_step(Engine& e, const std::vector<double>& radius,
+                           const std::vector<int>& material,
+                           const std::vector<int>& clump_of_ball) {
   const Model& model = e.model;
   double wall_modulus = 0.0, wall_poisson = 0.0;
   for (const Wall& w : model.walls)
@@ -82,13 +90,24 @@ std::vector<double> derive_time_step(Engine& e, const std::vector<double>& radiu
       wall_modulus = model.materials[w.material].young_modulus;
       wall_poisson = model.materials[w.material].poisson_ratio;
     }
-  std::vector<double> ball_dt(radius.size());
+  BodySteps steps;
+  steps.clump = clump_critical_time_steps(model, e.clump_bodies, wall_modulus, wall_poisson);
+  std::vector<double>& ball_dt = steps.ball;
+  ball_dt.resize(radius.size());
   double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0.0;
   for (std::size_t i = 0; i < radius.size(); ++i) {
+    if (clump_of_ball[i] >= 0) {
+      ball_dt[i] = steps.clump[clump_of_ball[i]];
+      continue;
+    }
     ball_dt[i] = ball_critical_time_step(model.law, model.materials[material[i]], radius[i],
                                          wall_modulus, wall_poisson);
     dt_min = std::min(dt_min, ball_dt[i]);
     dt_max = std::max(dt_max, ball_dt[i]);
+  }
+  for (double dt : steps.clump) {
+    dt_min = std::min(dt_min, dt);
+    dt_max = std::max(dt_max, dt);
   }
   // Density scaling: every ball's inertia grows until its own critical step equals the largest
   // ball's; gravity still acts on the true mass, so forces are right but time is not physical.
@@ -106,12 +125,7 @@ std::vector<double> derive_time_step(Engine& e, const std::vector<double>& radiu
     e.dt = model.time_step_safety * e.dt_critical;
   }
   e.motion.dt = e.dt;
-  return ball_dt;
-}
-
-double inertia_scale(const Engine& e, double ball_dt) {
-  return e.model.density_scaling ? (e.dt_largest_ball / ball_dt) * (e.dt_largest_ball / ball_dt)
-                                 : 1.0;
+  return steps;
 }
 
 } // namespace
@@ -121,17 +135,20 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-Simulation::Simulation(const Model& model, const ParticleSet& particles)
+Simulation::Simulation(const Model& model, const ParticleSet& input)
     : m_engine(std::make_unique<Engine>()) {
   ensure_kokkos_initialized();
   Engine& e = *m_engine;
   e.model = model;
+  if (input.id.size() != input.size() || input.position.size() != input.size() ||
+      input.velocity.size() != input.size() || input.angular_velocity.size() != input.size() ||
+      input.material.size() != input.size())
+    throw InputError("particles", "columns differ in length");
+  // Free balls first, then the clumps' pebbles (tags in this order).
+  const ParticleSet particles = with_pebbles(model, input);
+  e.clump_bodies = particles.clumps;
   const std::size_t n = particles.size();
   if (n == 0) throw InputError("particles", "no balls to simulate");
-  if (particles.id.size() != n || particles.position.size() != n ||
-      particles.velocity.size() != n || particles.angular_velocity.size() != n ||
-      particles.material.size() != n)
-    throw InputError("particles", "columns differ in length");
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max() / 64))
     throw InputError("particles", fmt::format("{} balls exceed the engine's index range", n));
   if (model.materials.empty()) throw InputError("materials", "at least one material is needed");
@@ -205,7 +222,9 @@ Simulation::Simulation(const Model& model, const ParticleSet& particles)
                                      particles.id[i], x.x, x.y, x.z));
   }
 
-  const std::vector<double> ball_dt = derive_time_step(e, particles.radius, particles.material);
+  const BodySteps steps =
+      derive_time_step(e, particles.radius, particles.material, particles.clump);
+  const std::vector<double>& ball_dt = steps.ball;
   e.motion.dt = e.dt;
   e.motion.gravity = model.gravity;
   e.motion.local_damping = model.local_damping;
@@ -236,6 +255,12 @@ Simulation::Simulation(const Model& model, const ParticleSet& particles)
   auto tag = Kokkos::create_mirror_view(e.balls.tag);
   auto level = Kokkos::create_mirror_view(e.balls.level);
   auto id = Kokkos::create_mirror_view(e.balls.user_id);
+  auto fixity = Kokkos::create_mirror_view(e.balls.fixity);
+  auto clump = Kokkos::create_mirror_view(e.balls.clump);
+  std::vector<double> clump_mass_of(particles.clumps.size());
+  for (std::size_t k = 0; k < particles.clumps.size(); ++k)
+    clump_mass_of[k] = clump_mass(model, particles.clumps[k]);
+  int first_pebble = nb;
   for (int i = 0; i < nb; ++i) {
     for (int k = 0; k < 3; ++k) {
       x(i, k) = particles.position[i][k];
@@ -245,6 +270,13 @@ Simulation::Simulation(const Model& model, const ParticleSet& particles)
     const double ri = particles.radius[i];
     r(i) = ri;
     mass(i) = model.materials[particles.material[i]].density * 4.0 / 3.0 * kPi * ri * ri * ri;
+    // A pebble carries its clump's mass: contact damping then sees the body that moves.
+    clump(i) = particles.clump[i];
+    fixity(i) = clump(i) >= 0 ? (FixedTranslation | FixedRotation | ClumpPebble) : FreeMotion;
+    if (clump(i) >= 0) {
+      mass(i) = clump_mass_of[clump(i)];
+      first_pebble = std::min(first_pebble, i);
+    }
     inertial(i) = inertia_scale(e, ball_dt[i]) * mass(i);
     inertia(i) = 0.4 * inertial(i) * ri * ri;
     mat(i) = particles.material[i];
@@ -263,6 +295,11 @@ Simulation::Simulation(const Model& model, const ParticleSet& particles)
   Kokkos::deep_copy(e.balls.tag, tag);
   Kokkos::deep_copy(e.balls.level, level);
   Kokkos::deep_copy(e.balls.user_id, id);
+  Kokkos::deep_copy(e.balls.fixity, fixity);
+  Kokkos::deep_copy(e.balls.clump, clump);
+  e.index_of_tag = IndexView("mixdem::Engine::index_of_tag", nb);
+  index_balls_by_tag(e.balls.tag, e.index_of_tag);
+  upload_clumps(e, particles.clumps, first_pebble, steps.clump);
   e.need_rebuild = true;
 }
 
@@ -308,27 +345,34 @@ void Simulation::set_material(int index, const Material& material) {
   auto radius = host_copy(e.balls.radius);
   auto mat = host_copy(e.balls.material);
   auto mass = host_copy(e.balls.mass);
+  auto clump = host_copy(e.balls.clump);
   std::vector<double> r(radius.extent(0));
-  std::vector<int> m(radius.extent(0));
+  std::vector<int> m(radius.extent(0)), c(radius.extent(0));
   for (std::size_t i = 0; i < r.size(); ++i) {
     r[i] = radius(i);
     m[i] = mat(i);
+    c[i] = clump(i);
   }
-  std::vector<double> ball_dt;
+  BodySteps steps;
   try {
-    ball_dt = derive_time_step(e, r, m);
+    steps = derive_time_step(e, r, m, c);
   } catch (...) {
     e.model = before;
-    derive_time_step(e, r, m);
+    derive_time_step(e, r, m, c);
     throw;
   }
+  const std::vector<double>& ball_dt = steps.ball;
+  rescale_clump_inertia(e, steps.clump);
   e.law = make_law_pass(e.model, e.walls_host);
   auto inertial = Kokkos::create_mirror_view(e.balls.inertial_mass);
   auto inertia = Kokkos::create_mirror_view(e.balls.inertia);
+  const std::vector<ClumpBody>& bodies = e.clump_bodies;
   for (std::size_t i = 0; i < r.size(); ++i) {
+    if (c[i] >= 0) mass(i) = clump_mass(e.model, bodies[c[i]]); // density may have changed
     inertial(i) = inertia_scale(e, ball_dt[i]) * mass(i);
     inertia(i) = 0.4 * inertial(i) * r[i] * r[i];
   }
+  Kokkos::deep_copy(e.balls.mass, mass);
   Kokkos::deep_copy(e.balls.inertial_mass, inertial);
   Kokkos::deep_copy(e.balls.inertia, inertia);
 }
@@ -339,6 +383,10 @@ void Simulation::fix_particle(std::int64_t user_id, bool translation, bool rotat
   bool found = false;
   for (std::size_t i = 0; i < id.extent(0); ++i)
     if (id(i) == user_id) {
+      if (fix(i) & ClumpPebble)
+        throw InputError(
+            "fix_particle",
+            fmt::format("ball {} is a clump's pebble; it moves with its clump", user_id));
       fix(i) = (translation ? FixedTranslation : 0) | (rotation ? FixedRotation : 0);
       found = true;
     }
@@ -376,9 +424,11 @@ ParticleSet Simulation::particles() const {
   auto mat = host_copy(e.balls.material);
   auto tag = host_copy(e.balls.tag);
   auto id = host_copy(e.balls.user_id);
+  auto clump = host_copy(e.balls.clump);
   const int n = e.size();
   ParticleSet out;
   out.resize(n);
+  out.clumps = download_clumps(e);
   for (int i = 0; i < n; ++i) {
     const int t = tag(i);
     out.id[t] = id(i);
@@ -387,8 +437,13 @@ ParticleSet Simulation::particles() const {
     out.angular_velocity[t] = {w(i, 0), w(i, 1), w(i, 2)};
     out.radius[t] = r(i);
     out.material[t] = mat(i);
+    out.clump[t] = clump(i);
   }
   return out;
+}
+
+std::vector<ClumpBody> Simulation::clumps() const {
+  return download_clumps(*m_engine);
 }
 
 std::vector<ContactRecord> Simulation::contacts() const {
@@ -476,13 +531,14 @@ double Simulation::kinetic_energy() const {
   Kokkos::parallel_reduce(
       "mixdem::Simulation::kinetic_energy", StaticRange(0, b.size()),
       KOKKOS_LAMBDA(int i, double& sum) {
+        if (b.fixity(i) & ClumpPebble) return; // counted with its clump
         const double r = b.radius(i);
         const double m = physical ? b.mass(i) : b.inertial_mass(i);
         sum += 0.5 * m * math::norm2(load3(b.velocity, i)) +
                0.5 * 0.4 * m * r * r * math::norm2(load3(b.angular_velocity, i));
       },
       energy);
-  return energy;
+  return energy + clump_kinetic_energy(*m_engine);
 }
 
 double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
@@ -499,6 +555,7 @@ double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
           u = f > u ? f : u;
         },
         Kokkos::Max<double>(unbalanced));
+    unbalanced = std::max(unbalanced, clump_unbalanced(*m_engine).max);
     Kokkos::parallel_reduce(
         "mixdem::Simulation::contact_max", StaticRange(0, b.size()),
         KOKKOS_LAMBDA(int i, double& c) {
@@ -517,6 +574,10 @@ double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
         ++nf;
       },
       unbalanced, contact, free_balls, ends);
+  // Pebbles are fixed balls to this sum; their clumps are the free bodies.
+  const ClumpUnbalanced bodies = clump_unbalanced(*m_engine);
+  unbalanced += bodies.sum;
+  free_balls += bodies.count;
   if (contact <= 0.0 || free_balls == 0) return std::numeric_limits<double>::infinity();
   return (unbalanced / static_cast<double>(free_balls)) / (contact / static_cast<double>(ends));
 }

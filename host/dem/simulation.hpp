@@ -86,10 +86,15 @@ public:
   RunReport run(const RunLimits& limits,
                 const std::function<void(const Progress&)>& on_progress = {});
 
-  ParticleSet particles() const; // host copy, in the order given at construction (user ids kept)
+  // Host copy: the free balls in the order given at construction (user ids kept), then every
+  // clump's pebbles (ParticleSet::clump set), and the clumps' poses.
+  ParticleSet particles() const;
+  std::vector<ClumpBody> clumps() const;       // poses in the order given, world angular velocities
   std::vector<ContactRecord> contacts() const; // active contacts incl. walls
   std::vector<math::Vec3> wall_forces() const; // force exerted by particles on each wall, N
-  double kinetic_energy() const;               // translational + rotational, J (true masses)
+  // Translational + rotational, J (true masses); a clump counts as one rigid body, its pebbles
+  // not again.
+  double kinetic_energy() const;
   double unbalanced_ratio(UnbalancedMeasure m) const;
   std::size_t contact_count() const;
 

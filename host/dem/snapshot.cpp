@@ -92,6 +92,28 @@ SnapshotEntry write_snapshot(const std::string& h5_path, const ParticleSet& p, l
   w.write("particles/radius", p.radius, {n});
   w.write("particles/material", std::vector<std::int64_t>(p.material.begin(), p.material.end()),
           {n});
+  if (!p.clumps.empty()) {
+    // Pebbles stay spheres in the XDMF point cloud; the clump poses sit beside them.
+    std::vector<std::int64_t> owner(n, -1), id, shape;
+    std::vector<double> position, orientation, scale;
+    for (std::size_t i = 0; i < n && i < p.clump.size(); ++i)
+      owner[i] = p.clump[i];
+    for (const ClumpBody& c : p.clumps) {
+      id.push_back(c.id);
+      shape.push_back(c.shape);
+      position.insert(position.end(), {c.position.x, c.position.y, c.position.z});
+      orientation.insert(orientation.end(),
+                         {c.orientation.w, c.orientation.x, c.orientation.y, c.orientation.z});
+      scale.push_back(c.scale);
+    }
+    const std::size_t nc = p.clumps.size();
+    w.write("particles/clump", owner, {n});
+    w.write("clumps/id", id, {nc});
+    w.write("clumps/template", shape, {nc});
+    w.write("clumps/position", position, {nc, 3});
+    w.write("clumps/orientation_wxyz", orientation, {nc, 4});
+    w.write("clumps/scale", scale, {nc});
+  }
   w.commit();
   return {std::filesystem::path(h5_path).filename().string(), n, cycle, time};
 }

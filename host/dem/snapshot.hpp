@@ -2,7 +2,9 @@
 // Particle snapshots: an HDF5 file per snapshot (ids, positions, velocities, radii, materials,
 // with the MixDEM version and the full deck) and an XDMF sidecar that ParaView opens as a point
 // cloud (Polyvertex topology, radius/velocity/id attributes). A series sidecar lists every
-// snapshot of a run as a temporal collection.
+// snapshot of a run as a temporal collection. With clumps, /particles/clump gives each ball's
+// clump (-1 free) and /clumps holds the poses: id, template (Model::clump_shapes index), centre
+// of mass, orientation quaternion (w, x, y, z; body principal frame -> world) and scale.
 #include "host/dem/particle_set.hpp"
 
 #include <string>

@@ -29,6 +29,11 @@ struct NeighborList {
 
 using LevelView = Kokkos::View<GridLevel*, ExecSpace>;
 
+// Pebbles of one rigid clump never touch each other (clump/clump_state.hpp).
+MIXDEM_HOST_DEVICE bool same_clump(const IndexView& clump, int i, int j) {
+  return clump.extent(0) > 0 && clump(i) >= 0 && clump(i) == clump(j);
+}
+
 // Exclusive prefix sum of counts into offsets (size n + 1); returns the total.
 inline int exclusive_scan(const char* label, const IndexView& counts, const IndexView& offsets) {
   const int n = static_cast<int>(counts.extent(0));
@@ -148,6 +153,7 @@ public:
   void build(const BallViews& balls, NeighborList& out, int state_size) const {
     const int n = balls.size();
     GridSearch search{m_levels, m_geometry, m_box, bin(balls), balls.position, balls.radius};
+    const IndexView clump = balls.clump;
     // The counting search keeps up to kScratch neighbours per ball, so the fill pass copies them
     // instead of searching again (only balls with more, big ones among fines, search twice).
     constexpr int kScratch = 32;
@@ -159,6 +165,7 @@ public:
         "mixdem::NeighborBuilder::build::count", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
           int c = 0;
           search.for_each_neighbor(i, [&](int j) {
+            if (same_clump(clump, i, j)) return;
             if (c < kScratch) scratch(i, c) = j;
             ++c;
           });
@@ -176,7 +183,9 @@ public:
             for (int c = 0; c < count(i); ++c)
               neighbors(e + c) = scratch(i, c);
           } else {
-            search.for_each_neighbor(i, [&](int j) { neighbors(e++) = j; });
+            search.for_each_neighbor(i, [&](int j) {
+              if (!same_clump(clump, i, j)) neighbors(e++) = j;
+            });
           }
         });
     sort_segments("mixdem::NeighborBuilder::build::sort", out.offsets, out.neighbors, balls.tag);
