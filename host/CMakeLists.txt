@@ -14,7 +14,7 @@ if(MIXDEM_ENABLE_DEM)
   # host/dem: drives the kernels (setup, cycle loop, lab tests, output).
   mixdem_glob_sources(dem_sources ${CMAKE_CURRENT_SOURCE_DIR}/dem)
   add_library(mixdem_dem STATIC ${dem_sources})
-  target_link_libraries(mixdem_dem PUBLIC mixdem_kernels mixdem_io mixdem_mixdesign)
+  target_link_libraries(mixdem_dem PUBLIC mixdem_kernels mixdem_io mixdem_mixdesign mixdem_shape)
 endif()
 
 # host/cli: one file per subcommand; main.cpp only builds the app.

@@ -130,6 +130,8 @@ void read_model(const io::DeckTable& root, PackDeck& d) {
 }
 
 void read_particles(const io::DeckTable& root, PackDeck& d) {
+  d.clumps = read_clump_source(root, d.file, d.model);
+  if (d.clumps && !root.has("particles")) return; // clumps only
   const io::DeckTable p = root.table("particles");
   d.ball_material = p.has("material") ? material_index(p, "material", d.model.materials) : 0;
   ParticleSource& src = d.particles;
@@ -226,6 +228,10 @@ void read_measure(const io::DeckTable& root, PackDeck& d) {
   }
   d.measure.random_seed = static_cast<std::uint64_t>(m->integer_or("seed", 1));
   if (m->has("ball_hiding")) d.measure.hide_below = m->quantities("ball_hiding", Dim::Length);
+  if (d.clumps && (!d.measure.spheres.empty() || d.measure.random_count > 0))
+    throw m->error(d.measure.spheres.empty() ? "random_count" : "sphere",
+                   "measurement spheres would count overlapping pebbles twice; with [clumps] "
+                   "use the bulk porosity (union volumes)");
 }
 
 void read_output(const io::DeckTable& root, PackDeck& d) {
@@ -273,13 +279,21 @@ PackParticles make_pack_particles(const PackDeck& d) {
   PackParticles out;
   if (d.particles.file) {
     out.particles = read_particle_csv(*d.particles.file, d.ball_material);
-  } else {
+  } else if (!d.particles.fractions.empty()) {
     out.generated =
         generate_balls(d.particles.fractions, d.particles.region, d.particles.generation);
     out.particles = out.generated->particles;
   }
-  const ParticleSet& p = out.particles;
   const math::Vec3 s = d.box.size;
+  if (d.clumps) {
+    const math::Vec3& hi = d.clumps->population.box_hi;
+    if (hi.x > s.x || hi.y > s.y || hi.z > s.z)
+      throw InputError("clumps.box", fmt::format("the placement region {:g} x {:g} x {:g} m must "
+                                                 "fit in the box (box.size = {:g} x {:g} x {:g} m)",
+                                                 hi.x, hi.y, hi.z, s.x, s.y, s.z));
+    add_clump_population(*d.clumps, out.particles);
+  }
+  const ParticleSet& p = out.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const math::Vec3& x = p.position[i];
     // A settled bed presses into the walls by its contact overlaps (well below 1 % of a radius);

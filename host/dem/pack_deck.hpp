@@ -4,6 +4,7 @@
 // the run limits (equilibrium ratio, cycle and wall-clock limits), the measurements and the
 // outputs. Every key is checked: unknown keys, bad values and particles outside the box are
 // InputErrors naming the key (and line), raised before anything is written.
+#include "host/dem/clump_deck.hpp"
 #include "host/dem/generation.hpp"
 #include "host/dem/measurement.hpp"
 #include "host/dem/model.hpp"
@@ -48,7 +49,8 @@ struct PackDeck {
   Model model;
   BoxSpec box;
   int ball_material = 0;
-  ParticleSource particles;
+  ParticleSource particles; // may be empty when the deck has clumps
+  std::optional<ClumpSource> clumps;
   RunLimits limits;
   MeasureSpec measure;
   OutputSpec output;

@@ -2,7 +2,6 @@
 
 #include "host/dem/particle_csv.hpp"
 #include "host/dem/snapshot.hpp"
-#include "host/dem/sphere_geometry.hpp"
 #include "host/io/atomic_file.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
@@ -96,11 +95,7 @@ std::string provenance_comment(const PackDeck& deck) {
 }
 
 double total_weight(const Model& model, const ParticleSet& p) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    m += model.materials.at(static_cast<std::size_t>(p.material[i])).density *
-         sphere_volume(p.radius[i]);
-  return m * math::norm(model.gravity);
+  return total_mass(model, p) * math::norm(model.gravity); // clumps by their union volume
 }
 
 } // namespace
@@ -109,9 +104,7 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
                            const std::vector<ContactRecord>& contacts) {
   nlohmann::json j;
   const double height = bed_height(p, 0.0);
-  double solid = 0.0;
-  for (double r : p.radius)
-    solid += sphere_volume(r);
+  const double solid = solid_volume(deck.model, p);
   const double total = deck.box.size.x * deck.box.size.y * height;
   j["bed_height_m"] = height;
   j["total_volume_m3"] = total;
@@ -152,6 +145,10 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
 
   const ContactStatistics all = contact_statistics(p, contacts);
   j["coordination_number"] = all.coordination_number;
+  if (!p.clumps.empty()) {
+    j["clumps"] = p.clumps.size();
+    j["body_coordination_number"] = body_coordination_number(p, contacts);
+  }
   j["mean_contact_force_n"] = all.mean_normal_force; // seed 5.3.7, ball-ball contacts
   j["contact_statistics"] = stats_json(all);
   j["ball_hiding"] = nlohmann::json::array();
@@ -164,6 +161,7 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
 }
 
 PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
+  if (deck.clumps && deck.clumps->each_group) return run_angularity_study(deck, options);
   const Clock::time_point start = Clock::now();
   std::optional<PackParticles> initial;
   std::optional<Simulation> sim;

@@ -27,6 +27,11 @@ struct PackResult {
 // cycle, the ball and the last good checkpoint (exit 3).
 PackResult run_pack(const PackDeck& deck, const PackRunOptions& options);
 
+// [clumps] each_group = true: the deck once per AI group that has templates in the library
+// (every clump from that group, same gradation and seed), outputs in <output>/<group>/, and a
+// table of bulk porosity and coordination numbers per group (results.json: "groups").
+PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& options);
+
 // Measurements of a configuration in the deck's box (used on the final bed).
 nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& particles,
                            const std::vector<ContactRecord>& contacts);
