@@ -1,0 +1,115 @@
+// Packing decks with a [clumps] population (host/dem/clump_deck.hpp, angularity_study.cpp).
+#include "host/dem/pack_run.hpp"
+#include "host/io/hdf5_file.hpp"
+#include "tests/mixdesign/input_error_message.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+using namespace mixdem::dem;
+using mixdem::testing::input_error_message;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDeck = std::string(MIXDEM_SOURCE_DIR) + "/inputs/dem/packing_angularity.toml";
+
+std::string deck_with(const std::string& from, const std::string& to) {
+  std::ifstream f(kDeck);
+  std::stringstream s;
+  s << f.rdbuf();
+  std::string text = s.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+} // namespace
+
+// The study deck: the library's 15 templates become engine shapes with their union volumes; the
+// gradation is 30 + 70 clumps.
+TEST(ClumpDeck, AngularityDeckLoadsTheLibrary) {
+  const PackDeck d = load_pack_deck(kDeck);
+  ASSERT_TRUE(d.clumps);
+  EXPECT_TRUE(d.clumps->each_group);
+  ASSERT_EQ(d.model.clump_shapes.size(), 15u);
+  for (const ClumpShape& s : d.model.clump_shapes) {
+    EXPECT_GE(s.pebble_radius.size(), 11u); // seed 9.2.2: 11 to 16 balls per clump
+    EXPECT_LE(s.pebble_radius.size(), 16u);
+    EXPECT_GT(s.volume, 0.0);
+  }
+  ASSERT_EQ(d.clumps->population.sizes.size(), 2u);
+  EXPECT_EQ(d.clumps->population.sizes[0].count + d.clumps->population.sizes[1].count, 100);
+  EXPECT_TRUE(d.particles.fractions.empty());
+}
+
+TEST(ClumpDeck, BadInputNamesTheKey) {
+  EXPECT_NE(input_error_message([&] {
+              parse_pack_deck(deck_with("material = \"aggregate\"\neach", "material = \"x\"\neach"),
+                              kDeck);
+            }).find("clumps.material"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] {
+              parse_pack_deck(deck_with("[output]", "[measure]\nrandom_count = 2\nrandom_radius = "
+                                                    "\"5 mm\"\n[output]"),
+                              kDeck);
+            }).find("measure.random_count"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] {
+              parse_pack_deck(deck_with("\"375-450\" = 1.0", "\"375-450\" = 0.7"), kDeck);
+            }).find("angularity"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] {
+              parse_pack_deck(deck_with("../clumps/library.toml", "no_such/library.toml"), kDeck);
+            }).find("library.toml"),
+            std::string::npos);
+}
+
+// A short run of the study with a few clumps: one packing per AI group, a table, every group's
+// outputs; snapshots hold the clump poses beside the pebbles, and the weight is the clumps' union
+// mass (not the pebbles' sum, which counts overlaps twice).
+TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
+  std::string text = deck_with("count = 30", "count = 2");
+  text.replace(text.find("count = 70"), 10, "count = 4");
+  text.replace(text.find("max_cycles = 60000"), 18, "max_cycles = 400");
+  const fs::path dir =
+      fs::temp_directory_path() / ("mixdem_clump_deck_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  PackRunOptions o;
+  o.output_directory = dir.string();
+  o.progress = false;
+  const PackDeck deck = parse_pack_deck(text, kDeck);
+  const PackResult r = run_pack(deck, o);
+  ASSERT_EQ(r.results["groups"].size(), 5u);
+  EXPECT_NE(r.report.find("AI group"), std::string::npos);
+  EXPECT_NE(r.report.find(">675"), std::string::npos);
+  for (const auto& g : r.results["groups"]) {
+    EXPECT_EQ(g["clumps"].get<long>(), 6);
+    EXPECT_GE(g["pebbles"].get<long>(), 66);
+    EXPECT_EQ(g["cycles"].get<long>(), 400);
+    EXPECT_TRUE(fs::exists(fs::path(g["directory"].get<std::string>()) / "final.xdmf"));
+  }
+  const fs::path first = r.results["groups"][0]["directory"].get<std::string>();
+  mixdem::io::H5Reader h5((first / "final.h5").string());
+  std::vector<std::size_t> dims;
+  h5.read_double("clumps/orientation_wxyz", &dims);
+  EXPECT_EQ(dims, (std::vector<std::size_t>{6, 4}));
+  const auto owner = h5.read_int("particles/clump");
+  EXPECT_EQ(owner.size(), r.results["groups"][0]["pebbles"].get<std::size_t>());
+  EXPECT_EQ(owner.front(), 0);
+  std::ifstream in(first / "results.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  double mass = 0.0; // group 375-450 clumps, scaled: rho V s^3 per clump
+  const std::vector<std::int64_t> shape = h5.read_int("clumps/template");
+  const std::vector<double> scale = h5.read_double("clumps/scale");
+  for (std::size_t k = 0; k < shape.size(); ++k)
+    mass += 2650.0 * deck.model.clump_shapes[shape[k]].volume * std::pow(scale[k], 3);
+  EXPECT_NEAR(j["weight_n"].get<double>() / (mass * 9.81), 1.0, 1e-12);
+  fs::remove_all(dir);
+}
