@@ -45,6 +45,7 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
                       {"pebbles", j["balls"]},
                       {"bed_height_m", j["bed_height_m"]},
                       {"bulk_porosity", j["bulk_porosity"]},
+                      {"core_porosity", j.value("core_porosity", 1.0)},
                       {"body_coordination_number", j.value("body_coordination_number", 0.0)},
                       {"pebble_coordination_number", j["coordination_number"]},
                       {"floor_force_n", j["floor_force_n"]},
@@ -73,8 +74,9 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
   PackResult out;
   out.results = j;
   out.report = reports + "\n" + (deck.title.empty() ? "" : deck.title + "\n") + table +
-               "porosity: bulk, union volumes of clumps over box area x bed height; CN body: "
-               "touching clumps per clump; CN pebble: contacts per pebble\n";
+               "bulk n: union volume of the clumps over box area x bed height (top pebble); core "
+               "n: uncovered fraction of a 100^3 point lattice in the lower 3/4 of the bed; CN "
+               "body: touching clumps per clump; CN pebble: contacts per pebble\n";
   return out;
 }
 

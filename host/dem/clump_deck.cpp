@@ -91,6 +91,49 @@ double total_mass(const Model& model, const ParticleSet& p) {
   return m;
 }
 
+double lattice_porosity(const ParticleSet& p, const math::Vec3& lo, const math::Vec3& hi, int n) {
+  // Hash grid with cells of the largest diameter: each point checks its 27 neighbour cells.
+  double r_max = 0.0;
+  for (double r : p.radius)
+    r_max = std::max(r_max, r);
+  const double cell = 2.0 * r_max;
+  int dims[3];
+  for (int k = 0; k < 3; ++k)
+    dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / cell)));
+  const auto cell_of = [&](double x, int k) {
+    return std::clamp(static_cast<int>(std::floor((x - lo[k]) / cell)), 0, dims[k] - 1);
+  };
+  std::vector<std::vector<std::size_t>> grid(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const math::Vec3& x = p.position[i];
+    bool near = true;
+    for (int k = 0; k < 3; ++k)
+      near = near && x[k] + p.radius[i] >= lo[k] && x[k] - p.radius[i] <= hi[k];
+    if (near)
+      grid[(cell_of(x.z, 2) * dims[1] + cell_of(x.y, 1)) * dims[0] + cell_of(x.x, 0)].push_back(i);
+  }
+  long empty = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c) {
+        const math::Vec3 q{lo.x + (a + 0.5) * (hi.x - lo.x) / n,
+                           lo.y + (b + 0.5) * (hi.y - lo.y) / n,
+                           lo.z + (c + 0.5) * (hi.z - lo.z) / n};
+        const int cx = cell_of(q.x, 0), cy = cell_of(q.y, 1), cz = cell_of(q.z, 2);
+        bool covered = false;
+        for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1) && !covered; ++z)
+          for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1) && !covered; ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1) && !covered; ++x)
+              for (std::size_t i : grid[(z * dims[1] + y) * dims[0] + x])
+                if (math::norm2(q - p.position[i]) < p.radius[i] * p.radius[i]) {
+                  covered = true;
+                  break;
+                }
+        if (!covered) ++empty;
+      }
+  return static_cast<double>(empty) / (static_cast<double>(n) * n * n);
+}
+
 double body_coordination_number(const ParticleSet& p, const std::vector<ContactRecord>& contacts) {
   // Body key: a free ball's user id, or -1 - clump index for a pebble (user ids of balls are
   // not negative in decks; walls are excluded).

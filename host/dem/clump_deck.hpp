@@ -38,6 +38,13 @@ double solid_volume(const Model& model, const ParticleSet& particles);
 // Mass of free balls plus clumps, kg.
 double total_mass(const Model& model, const ParticleSet& particles);
 
+// Porosity of the box [lo, hi] from the union of all balls (pebbles overlap, so sphere volumes
+// cannot be summed): the fraction of an n x n x n lattice of cell-centre points that no ball
+// covers. Lattice error ~ (surface / volume) x cell size; n = 100 gives about 0.3 % absolute on
+// 10 mm grains in a 50 mm box.
+double lattice_porosity(const ParticleSet& particles, const math::Vec3& lo, const math::Vec3& hi,
+                        int n = 100);
+
 // Coordination number of bodies (free balls and clumps): distinct touching neighbour bodies per
 // body, so a clump touching another at two pebble pairs counts once.
 double body_coordination_number(const ParticleSet& particles,

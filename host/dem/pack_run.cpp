@@ -148,6 +148,10 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
   if (!p.clumps.empty()) {
     j["clumps"] = p.clumps.size();
     j["body_coordination_number"] = body_coordination_number(p, contacts);
+    // The loose top layer inflates the bulk figure; the lower three quarters of the bed are the
+    // packing itself.
+    j["core_porosity"] =
+        lattice_porosity(p, {0.0, 0.0, 0.0}, {deck.box.size.x, deck.box.size.y, 0.75 * height});
   }
   j["mean_contact_force_n"] = all.mean_normal_force; // seed 5.3.7, ball-ball contacts
   j["contact_statistics"] = stats_json(all);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <unistd.h>
 
@@ -76,8 +77,11 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
 // mass (not the pebbles' sum, which counts overlaps twice).
 TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
   std::string text = deck_with("count = 30", "count = 2");
-  text.replace(text.find("count = 70"), 10, "count = 4");
-  text.replace(text.find("max_cycles = 60000"), 18, "max_cycles = 400");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"count = 70", "count = 4"},
+                                 {"max_cycles = 50000", "max_cycles = 400"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  }
   const fs::path dir =
       fs::temp_directory_path() / ("mixdem_clump_deck_" + std::to_string(getpid()));
   fs::remove_all(dir);
@@ -93,6 +97,8 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
     EXPECT_EQ(g["clumps"].get<long>(), 6);
     EXPECT_GE(g["pebbles"].get<long>(), 66);
     EXPECT_EQ(g["cycles"].get<long>(), 400);
+    EXPECT_GT(g["core_porosity"].get<double>(), 0.0);
+    EXPECT_LT(g["core_porosity"].get<double>(), 1.0);
     EXPECT_TRUE(fs::exists(fs::path(g["directory"].get<std::string>()) / "final.xdmf"));
   }
   const fs::path first = r.results["groups"][0]["directory"].get<std::string>();
@@ -112,4 +118,21 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
     mass += 2650.0 * deck.model.clump_shapes[shape[k]].volume * std::pow(scale[k], 3);
   EXPECT_NEAR(j["weight_n"].get<double>() / (mass * 9.81), 1.0, 1e-12);
   fs::remove_all(dir);
+}
+
+// Lattice porosity against exact volumes: one ball of radius 0.3 in a unit cube leaves
+// 1 - 4/3 pi 0.027 = 0.88690; two overlapping balls count their lens once (union volume
+// 2 V - V_lens, V_lens = pi (4R + d)(2R - d)^2 / 12). Tolerance 2e-3: the 100^3 lattice's
+// surface error.
+TEST(ClumpDeck, LatticePorosityCountsOverlapsOnce) {
+  const double pi = 3.14159265358979323846;
+  ParticleSet one;
+  one.add(1, {0.5, 0.5, 0.5}, 0.3);
+  EXPECT_NEAR(lattice_porosity(one, {0, 0, 0}, {1, 1, 1}), 1.0 - 4.0 / 3.0 * pi * 0.027, 2e-3);
+  ParticleSet two;
+  two.add(1, {0.4, 0.5, 0.5}, 0.25);
+  two.add(2, {0.6, 0.5, 0.5}, 0.25);
+  const double r = 0.25, d = 0.2, v = 4.0 / 3.0 * pi * r * r * r;
+  const double lens = pi * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
+  EXPECT_NEAR(lattice_porosity(two, {0, 0, 0}, {1, 1, 1}), 1.0 - (2.0 * v - lens), 2e-3);
 }
