@@ -9,9 +9,10 @@
 //
 // The clump: 14 pebbles (radii 1.2-2 mm) at seeded points in an ellipsoid of semi-axes 3.5, 2.5
 // and 2 mm, union mass properties from host/shape (mass_properties.hpp), principal frame. Beds:
-// clumps at random orientations on a cubic lattice of pitch 0.98 x the clump's bounding diameter
-// (so neighbours touch), balls on a lattice of pitch 0.98 x the diameter of a ball with the
-// pebbles' mean radius, in boxes of the same footprint shape. Results: bench/README.md.
+// clumps, all in their body orientation, on a lattice pitched per axis so that each touches its
+// six neighbours with a 0.032 mm overlap at the closest pebble pair; balls of the pebbles' mean
+// radius on a cubic lattice with the same overlap; columns 2.5 times as tall as wide. Results:
+// docs/clumps.md.
 #if defined(MIXDEM_WITH_DEM)
 #include "host/dem/simulation.hpp"
 #include "host/shape/mass_properties.hpp"
@@ -19,6 +20,7 @@
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +33,7 @@ namespace {
 
 constexpr int kClumps = 20000;
 constexpr int kPebbles = 14;
+constexpr double kOverlap = 3.2e-5; // m, 2 % of a mean pebble radius: every lattice pair touches
 
 // Kernel time of the clump pass, summed by the Kokkos Tools callbacks below.
 double g_clump_seconds = 0.0;
@@ -95,16 +98,37 @@ Model bed_model(const math::Vec3& box) {
   return m;
 }
 
-// n bodies on an nx x nx x nz lattice of the given pitch, first layer at half a pitch.
-std::vector<math::Vec3> lattice(int n, double pitch, math::Vec3* box) {
+// n bodies on an nx x nx x nz lattice of pitches (px, py, pz), first layer at half a pitch.
+std::vector<math::Vec3> lattice(int n, const math::Vec3& pitch, math::Vec3* box) {
   const int nx = static_cast<int>(std::cbrt(n / 2.5)); // a column 2.5 times as tall as wide
   const int nz = (n + nx * nx - 1) / (nx * nx);
-  *box = {nx * pitch, nx * pitch, nz * pitch};
+  *box = {nx * pitch.x, nx * pitch.y, nz * pitch.z};
   std::vector<math::Vec3> x;
   for (int c = 0; c < n; ++c)
-    x.push_back(
-        {(c % nx + 0.5) * pitch, ((c / nx) % nx + 0.5) * pitch, (c / (nx * nx) + 0.5) * pitch});
+    x.push_back({(c % nx + 0.5) * pitch.x, ((c / nx) % nx + 0.5) * pitch.y,
+                 (c / (nx * nx) + 0.5) * pitch.z});
   return x;
+}
+
+// Pitch along body axis k at which two equally oriented clumps overlap by `depth` at their
+// closest pebble pair (bisection on the gap min_ij |b_i - b_j - p e_k| - r_i - r_j).
+double touching_pitch(const ClumpShape& s, int k, double depth) {
+  const auto gap = [&](double p) {
+    double g = 1e300;
+    for (std::size_t i = 0; i < s.pebble_radius.size(); ++i)
+      for (std::size_t j = 0; j < s.pebble_radius.size(); ++j) {
+        math::Vec3 d = s.pebble_centre[i] - s.pebble_centre[j];
+        d[k] -= p;
+        g = std::min(g, math::norm(d) - s.pebble_radius[i] - s.pebble_radius[j]);
+      }
+    return g;
+  };
+  double lo = 0.0, hi = 0.05;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (gap(mid) < -depth ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 void run_bed(benchmark::State& state, const Model& model, const ParticleSet& particles) {
@@ -130,26 +154,20 @@ void run_bed(benchmark::State& state, const Model& model, const ParticleSet& par
 }
 
 void BM_ClumpBed(benchmark::State& state) {
-  ClumpShape shape = bench_shape();
-  double reach = 0.0;
-  for (std::size_t p = 0; p < shape.pebble_radius.size(); ++p)
-    reach = std::max(reach, math::norm(shape.pebble_centre[p]) + shape.pebble_radius[p]);
+  const ClumpShape shape = bench_shape();
+  // All clumps in their body orientation, pitched so that each touches its six lattice
+  // neighbours with the sphere lattice's overlap at the closest pebble pair.
+  const math::Vec3 pitch{touching_pitch(shape, 0, kOverlap), touching_pitch(shape, 1, kOverlap),
+                         touching_pitch(shape, 2, kOverlap)};
   math::Vec3 box;
-  const std::vector<math::Vec3> x = lattice(kClumps, 0.98 * 2.0 * reach, &box);
+  const std::vector<math::Vec3> x = lattice(kClumps, pitch, &box);
   Model model = bed_model(box);
   model.clump_shapes = {shape};
   ParticleSet p;
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int c = 0; c < kClumps; ++c) {
     ClumpBody b;
     b.id = c;
     b.position = x[c];
-    // Shoemake's uniform rotation.
-    const double u1 = u(rng), u2 = u(rng), u3 = u(rng), two_pi = 6.283185307179586;
-    b.orientation = {
-        std::sqrt(u1) * std::cos(two_pi * u3), std::sqrt(1.0 - u1) * std::sin(two_pi * u2),
-        std::sqrt(1.0 - u1) * std::cos(two_pi * u2), std::sqrt(u1) * std::sin(two_pi * u3)};
     p.clumps.push_back(b);
   }
   run_bed(state, model, p);
@@ -162,7 +180,8 @@ void BM_SphereBedSamePebbleCount(benchmark::State& state) {
   for (double r : shape.pebble_radius)
     mean_r += r / static_cast<double>(shape.pebble_radius.size());
   math::Vec3 box;
-  const std::vector<math::Vec3> x = lattice(kClumps * kPebbles, 0.98 * 2.0 * mean_r, &box);
+  const double pitch = 2.0 * mean_r - kOverlap;
+  const std::vector<math::Vec3> x = lattice(kClumps * kPebbles, {pitch, pitch, pitch}, &box);
   ParticleSet p;
   for (std::size_t i = 0; i < x.size(); ++i)
     p.add(static_cast<std::int64_t>(i), x[i], mean_r);

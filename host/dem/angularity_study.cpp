@@ -22,8 +22,9 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
   if (dir.empty()) dir = fs::path(deck.file).stem();
   nlohmann::json groups = nlohmann::json::array();
   std::string table =
-      fmt::format("{:<10} {:>7} {:>8} {:>10} {:>8} {:>8} {:>10} {:>12}\n", "AI group", "clumps",
-                  "pebbles", "bed h [m]", "porosity", "CN body", "CN pebble", "stopped by");
+      fmt::format("{:<10} {:>7} {:>8} {:>10} {:>8} {:>8} {:>8} {:>10} {:>10} {:>12}\n", "AI group",
+                  "clumps", "pebbles", "bed h [m]", "bulk n", "core n", "CN body", "CN pebble",
+                  "unbalanced", "stopped by");
   std::string reports;
   for (std::size_t g = 0; g < shape::ai_groups.size(); ++g) {
     bool present = false;
@@ -56,12 +57,15 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
                       {"particle_steps_per_s", j["particle_steps_per_s"]},
                       {"directory", o.output_directory}});
     const nlohmann::json& row = groups.back();
+    const double unbalanced =
+        row["unbalanced_ratio"].is_number() ? row["unbalanced_ratio"].get<double>() : -1.0;
     table += fmt::format(
-        "{:<10} {:>7} {:>8} {:>10.4f} {:>8.4f} {:>8.3f} {:>10.3f} {:>12}\n",
+        "{:<10} {:>7} {:>8} {:>10.4f} {:>8.4f} {:>8.4f} {:>8.3f} {:>10.3f} {:>10.2e} {:>12}\n",
         shape::ai_groups[g].name, row["clumps"].get<long>(), row["pebbles"].get<long>(),
         row["bed_height_m"].get<double>(), row["bulk_porosity"].get<double>(),
-        row["body_coordination_number"].get<double>(),
-        row["pebble_coordination_number"].get<double>(), row["stop_reason"].get<std::string>());
+        row["core_porosity"].get<double>(), row["body_coordination_number"].get<double>(),
+        row["pebble_coordination_number"].get<double>(), unbalanced,
+        row["stop_reason"].get<std::string>());
     reports += r.report;
   }
   nlohmann::json j;

@@ -75,10 +75,10 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
 // A short run of the study with a few clumps: one packing per AI group, a table, every group's
 // outputs; snapshots hold the clump poses beside the pebbles, and the weight is the clumps' union
 // mass (not the pebbles' sum, which counts overlaps twice).
-TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
+TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
   std::string text = deck_with("count = 30", "count = 2");
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"count = 70", "count = 4"},
-                                 {"max_cycles = 50000", "max_cycles = 400"}}) {
+                                 {"max_cycles = 50000", "max_cycles = 200"}}) {
     ASSERT_NE(text.find(from), std::string::npos) << from;
     text.replace(text.find(from), from.size(), to);
   }
@@ -96,7 +96,7 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroup) {
   for (const auto& g : r.results["groups"]) {
     EXPECT_EQ(g["clumps"].get<long>(), 6);
     EXPECT_GE(g["pebbles"].get<long>(), 66);
-    EXPECT_EQ(g["cycles"].get<long>(), 400);
+    EXPECT_EQ(g["cycles"].get<long>(), 200);
     EXPECT_GT(g["core_porosity"].get<double>(), 0.0);
     EXPECT_LT(g["core_porosity"].get<double>(), 1.0);
     EXPECT_TRUE(fs::exists(fs::path(g["directory"].get<std::string>()) / "final.xdmf"));

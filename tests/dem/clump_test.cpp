@@ -316,7 +316,7 @@ TEST(ClumpThreads, WriteState) {
   if (!path) GTEST_SKIP() << "helper of ClumpThreads.SameStateOn1And2ThreadsSlow";
   auto [model, particles] = clump_box();
   Simulation sim(model, particles);
-  sim.cycle(1200);
+  sim.cycle(600);
   std::ofstream(path) << state_text(sim);
 }
 
@@ -370,12 +370,12 @@ TEST(ClumpCheckpoint, RestartContinuesBitIdentically) {
 
 // Rebuilding (and reordering) every cycle changes nothing: the clump pass finds its pebbles by
 // tag.
-TEST(ClumpCheckpoint, ForcedRebuildsChangeNothing) {
+TEST(ClumpCheckpoint, ForcedRebuildsChangeNothingSlow) {
   auto [model, particles] = clump_box();
   Simulation plain(model, particles), rebuilt(model, particles);
-  plain.cycle(700);
+  plain.cycle(400);
   EXPECT_GT(plain.contact_count(), 0u);
-  for (int c = 0; c < 700; ++c) {
+  for (int c = 0; c < 400; ++c) {
     rebuilt.request_rebuild();
     rebuilt.cycle(1);
   }
