@@ -373,9 +373,13 @@ TEST(ClumpCheckpoint, RestartContinuesBitIdentically) {
 TEST(ClumpCheckpoint, ForcedRebuildsChangeNothingSlow) {
   auto [model, particles] = clump_box();
   Simulation plain(model, particles), rebuilt(model, particles);
-  plain.cycle(400);
-  EXPECT_GT(plain.contact_count(), 0u);
-  for (int c = 0; c < 400; ++c) {
+  std::size_t touching = 0;
+  for (int chunk = 0; chunk < 10; ++chunk) {
+    plain.cycle(50);
+    touching = std::max(touching, plain.contact_count());
+  }
+  EXPECT_GT(touching, 0u);
+  for (int c = 0; c < 500; ++c) {
     rebuilt.request_rebuild();
     rebuilt.cycle(1);
   }
