@@ -17,9 +17,7 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
     throw InputError("restart", "an each_group study runs several packings; restart one of them "
                                 "from its own folder's deck instead");
   namespace fs = std::filesystem;
-  fs::path dir = options.output_directory;
-  if (dir.empty()) dir = deck.output.directory;
-  if (dir.empty()) dir = fs::path(deck.file).stem();
+  const fs::path dir = pack_output_directory(deck, options);
   nlohmann::json groups = nlohmann::json::array();
   std::string table =
       fmt::format("{:<10} {:>7} {:>8} {:>10} {:>8} {:>8} {:>8} {:>10} {:>10} {:>12}\n", "AI group",

@@ -164,6 +164,12 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
   return j;
 }
 
+std::filesystem::path pack_output_directory(const PackDeck& deck, const PackRunOptions& options) {
+  if (!options.output_directory.empty()) return options.output_directory;
+  if (!deck.output.directory.empty()) return deck.output.directory;
+  return std::filesystem::path(deck.file).stem();
+}
+
 PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
   if (deck.clumps && deck.clumps->each_group) return run_angularity_study(deck, options);
   const Clock::time_point start = Clock::now();
@@ -178,9 +184,7 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
   const double setup_s = seconds_since(start);
 
   namespace fs = std::filesystem;
-  fs::path dir = options.output_directory;
-  if (dir.empty()) dir = deck.output.directory;
-  if (dir.empty()) dir = fs::path(deck.file).stem();
+  const fs::path dir = pack_output_directory(deck, options);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)

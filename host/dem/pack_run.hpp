@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,10 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options);
 // (every clump from that group, same gradation and seed), outputs in <output>/<group>/, and a
 // table of bulk porosity and coordination numbers per group (results.json: "groups").
 PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& options);
+
+// Where a run writes: the option's folder, else the deck's [output] directory, else the deck's
+// name without extension.
+std::filesystem::path pack_output_directory(const PackDeck& deck, const PackRunOptions& options);
 
 // Measurements of a configuration in the deck's box (used on the final bed).
 nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& particles,

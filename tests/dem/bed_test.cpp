@@ -2,6 +2,8 @@
 // (same input twice, 1 vs 2 threads), and contact history through forced neighbour rebuilds.
 #include "host/dem/simulation.hpp"
 
+#include "tests/support/state_per_thread_count.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -11,8 +13,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace mixdem::dem {
 namespace {
@@ -169,21 +169,9 @@ TEST(ThreadCounts, WriteState) {
 // unbalanced-force mean may differ in the last bits between 1 and 2 threads).
 TEST(ThreadCounts, SameStateOn1And2ThreadsSlow) {
   std::string text[2];
-  char self[4096] = {};
-  ASSERT_GT(readlink("/proc/self/exe", self, sizeof(self) - 1), 0);
-  for (int t = 1; t <= 2; ++t) {
-    const std::string file = ::testing::TempDir() + "mixdem_state_" + std::to_string(t) + ".txt";
-    const std::string command = "MIXDEM_STATE_FILE=" + file +
-                                " OMP_NUM_THREADS=" + std::to_string(t) + " OMP_PROC_BIND=false " +
-                                std::string(self) +
-                                " --gtest_filter=ThreadCounts.WriteState > /dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    text[t - 1] = s.str();
-    std::remove(file.c_str());
-  }
+  for (int t = 1; t <= 2; ++t)
+    text[t - 1] = testing::state_from_child("ThreadCounts.WriteState", "MIXDEM_STATE_FILE", t,
+                                            ::testing::TempDir());
   EXPECT_GT(text[0].size(), 1000u);
   EXPECT_EQ(text[0], text[1]);
 }

@@ -5,6 +5,8 @@
 #include "host/dem/simulation.hpp"
 #include "math/error.hpp"
 
+#include "tests/support/state_per_thread_count.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,8 +16,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace mixdem::dem {
 namespace {
@@ -324,22 +324,9 @@ TEST(ClumpThreads, WriteState) {
 // included, is bit-identical on 1 and 2 threads.
 TEST(ClumpThreads, SameStateOn1And2ThreadsSlow) {
   std::string text[2];
-  char self[4096] = {};
-  ASSERT_GT(readlink("/proc/self/exe", self, sizeof(self) - 1), 0);
-  for (int t = 1; t <= 2; ++t) {
-    const std::string file =
-        ::testing::TempDir() + "mixdem_clump_state_" + std::to_string(t) + ".txt";
-    const std::string command = "MIXDEM_CLUMP_STATE_FILE=" + file +
-                                " OMP_NUM_THREADS=" + std::to_string(t) + " OMP_PROC_BIND=false " +
-                                std::string(self) +
-                                " --gtest_filter=ClumpThreads.WriteState > /dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    text[t - 1] = s.str();
-    std::remove(file.c_str());
-  }
+  for (int t = 1; t <= 2; ++t)
+    text[t - 1] = testing::state_from_child("ClumpThreads.WriteState", "MIXDEM_CLUMP_STATE_FILE", t,
+                                            ::testing::TempDir());
   EXPECT_GT(text[0].size(), 1000u);
   EXPECT_NE(text[0].find(" 0 "), std::string::npos) << "no pebble in the state";
   EXPECT_EQ(text[0], text[1]);
