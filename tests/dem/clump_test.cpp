@@ -64,34 +64,45 @@ math::Vec3 world_momentum(const Model& m, const ClumpBody& c) {
 
 // A tilted clump dropped on a floor settles with local damping 0.7 (PFC's quasi-static default,
 // applied to force components and, for rotation, to torque components); the floor then carries
-// the clump's weight, rho V g. The run stops at the seed's criterion, unbalanced / max contact
-// force below 1e-6, so the inertial remainder is far below the 0.1 % tolerance.
+// the clump's weight, rho V g (the union's volume, not the pebbles' sum). The run stops at the
+// seed's criterion, unbalanced / max contact force below 1e-6, so the inertial remainder is far
+// below the 0.1 % tolerance.
 TEST(Clump, RestingOnFloorCarriesItsWeightSlow) {
-  Model m = empty_space(30e6);
-  m.gravity = {0.0, 0.0, -9.81};
-  m.local_damping = 0.7;
-  Wall floor;
-  floor.normal = {0.0, 0.0, 1.0};
-  m.walls = {floor};
-  ParticleSet p;
-  ClumpBody c;
-  c.id = 7;
-  c.position = {0.0, 0.0, 0.0035};
-  c.orientation = math::from_axis_angle({1.0, 0.3, 0.0}, 0.25);
-  p.clumps = {c};
-  Simulation sim(m, p);
-  RunLimits limits;
-  limits.unbalanced_ratio = 1e-6;
-  limits.max_cycles = 200000;
-  limits.check_interval = 500;
-  const RunReport report = sim.run(limits);
-  EXPECT_EQ(report.reason, StopReason::Equilibrium) << report.unbalanced_ratio;
-  const double weight = m.materials[0].density * m.clump_shapes[0].volume * 9.81;
-  EXPECT_NEAR(-sim.wall_forces()[0].z / weight, 1.0, 1e-3);
-  // Flat on the floor: all four pebbles touch it, the body axis z is vertical.
-  EXPECT_EQ(sim.contact_count(), 4u);
-  const ClumpBody rest = sim.clumps().at(0);
-  EXPECT_NEAR(math::rotate(rest.orientation, {0.0, 0.0, 1.0}).z, 1.0, 1e-6);
+  // Density scaling on (with a small ball beside the clump, whose inertia it then raises to the
+  // clump's step) must not change the statics: the floor carries both true weights.
+  for (bool scaling : {false, true}) {
+    Model m = empty_space(30e6);
+    m.gravity = {0.0, 0.0, -9.81};
+    m.local_damping = 0.7;
+    m.density_scaling = scaling;
+    Wall floor;
+    floor.normal = {0.0, 0.0, 1.0};
+    m.walls = {floor};
+    ParticleSet p;
+    ClumpBody c;
+    c.id = 7;
+    c.position = {0.0, 0.0, 0.0035};
+    c.orientation = math::from_axis_angle({1.0, 0.3, 0.0}, 0.25);
+    p.clumps = {c};
+    const double r = 0.001;
+    if (scaling) p.add(8, {0.02, 0.02, 0.0012}, r);
+    Simulation sim(m, p);
+    EXPECT_EQ(sim.physical_time(), !scaling);
+    RunLimits limits;
+    limits.unbalanced_ratio = 1e-6;
+    limits.max_cycles = 200000;
+    limits.check_interval = 500;
+    const RunReport report = sim.run(limits);
+    EXPECT_EQ(report.reason, StopReason::Equilibrium) << report.unbalanced_ratio;
+    const double weight =
+        m.materials[0].density * 9.81 *
+        (m.clump_shapes[0].volume + (scaling ? 4.0 / 3.0 * kPi * r * r * r : 0.0));
+    EXPECT_NEAR(-sim.wall_forces()[0].z / weight, 1.0, 1e-3);
+    // Flat on the floor: all four pebbles touch it, the body axis z is vertical.
+    EXPECT_EQ(sim.contact_count(), scaling ? 5u : 4u);
+    const ClumpBody rest = sim.clumps().at(0);
+    EXPECT_NEAR(math::rotate(rest.orientation, {0.0, 0.0, 1.0}).z, 1.0, 1e-6);
+  }
 }
 
 // Torque-free asymmetric body spun close to its intermediate axis: the DLM splitting keeps the
