@@ -214,6 +214,66 @@ void BM_HertzBed(benchmark::State& state) {
 }
 BENCHMARK(BM_HertzBed)->Arg(80000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
+// Scaling: a simple cubic column of equal balls (d 11.5 mm, touching) resting on the floor of a
+// box whose side walls hold it, n per side across and as many layers as make the ball count, with
+// the bed benchmark's constants. Particle-steps/s should stay flat from 1e4 to 1e6 balls;
+// memory per ball is the growth of the resident set over building and running the simulation
+// (device Views, neighbour list, contact history; this is host memory on OpenMP).
+long resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * 4096;
+}
+
+void BM_RestingLattice(benchmark::State& state) {
+  const long target = state.range(0);
+  const double d = 0.0115;
+  const int side = static_cast<int>(std::lround(std::cbrt(static_cast<double>(target))));
+  const int layers = static_cast<int>((target + side * side - 1) / (side * side));
+  ParticleSet particles;
+  for (int z = 0; z < layers; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x)
+        particles.add(static_cast<std::int64_t>(particles.size()),
+                      {(x + 0.5) * d, (y + 0.5) * d, (z + 0.5) * d}, 0.5 * d);
+  Model model = box_model(layers * d, 30e9);
+  const double width = side * d;
+  model.domain_max = {width + 0.01, width + 0.01, layers * d + 0.05};
+  for (Wall& w : model.walls)
+    for (int k = 0; k < 2; ++k)
+      if (w.point[k] > 0.0) w.point[k] = width;
+  const long rss_before = resident_bytes();
+  Simulation sim(model, particles);
+  sim.cycle(200);
+  const long rss_after = resident_bytes();
+  const long builds_before = sim.neighbor_builds();
+  const int cycles = target >= 1000000 ? 10 : 50;
+  long total = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.cycle(cycles);
+    state.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    total += cycles;
+  }
+  const double n = static_cast<double>(particles.size());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(n * cycles, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["balls"] = n;
+  state.counters["bytes_per_ball"] = static_cast<double>(rss_after - rss_before) / n;
+  state.counters["contacts_per_ball"] = 2.0 * sim.contact_count() / n;
+  state.counters["rebuilds_per_1000_cycles"] =
+      1000.0 * (sim.neighbor_builds() - builds_before) / static_cast<double>(total);
+}
+BENCHMARK(BM_RestingLattice)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
 // Neighbour-list build time per ball against size ratio, same solid fraction and ball count.
 void BM_NeighborBuild(benchmark::State& state) {
   const double ratio = static_cast<double>(state.range(0));

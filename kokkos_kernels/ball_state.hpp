@@ -39,7 +39,8 @@ struct BallMotionViews {
 };
 
 // A wall as the kernels see it: a plane through `point` with unit `normal` into the particles;
-// finite when `finite` is set, then bounded by |(x-point).u| <= half_u and |(x-point).v| <= half_v.
+// finite when `finite` is set, then bounded by |(x-point).u| <= half_u and |(x-point).v| <= half_v
+// (contact with its edges and corners: contact/wall_contact.hpp).
 struct WallGeometry {
   math::Vec3 point, normal, u, v, velocity;
   double half_u = 0.0, half_v = 0.0;

@@ -134,6 +134,7 @@ void Engine::rebuild() {
   if (list.offsets.extent(0) == static_cast<std::size_t>(n + 1))
     transfer_history(list, old_tag, fresh, balls.tag, old_of_new);
   list = fresh;
+  assign_pair_slots(list, balls.tag);
   ++builds;
   need_rebuild = false;
 }
@@ -145,6 +146,9 @@ void Engine::step() {
     next.velocity = Vec3View("mixdem::Engine::velocity", size());
     next.angular_velocity = Vec3View("mixdem::Engine::angular_velocity", size());
   }
+  // A list restored from a checkpoint carries no pair slots (they derive from it).
+  if (list.offsets.extent(0) > 0 && list.slot.extent(0) != list.neighbors.extent(0))
+    assign_pair_slots(list, balls.tag);
   const double worst = law->run(*this);
   std::swap(balls.position, next.position);
   std::swap(balls.velocity, next.velocity);

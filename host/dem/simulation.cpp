@@ -1,6 +1,7 @@
 #include "host/dem/simulation.hpp"
 
 #include "host/dem/contact_stiffness.hpp"
+#include "host/dem/energy_audit.hpp"
 #include "host/dem/engine.hpp"
 #include "host/dem/kokkos_session.hpp"
 #include "math/error.hpp"
@@ -425,12 +426,12 @@ std::vector<ContactRecord> Simulation::contacts() const {
     }
     for (std::size_t w = 0; w < e.walls_host.size(); ++w) {
       if (!wall_active(i, w)) continue;
-      const WallGeometry& g = e.walls_host[w];
+      const WallTouch touch = wall_touch(e.walls_host[w], xi, r(i));
       ContactRecord c;
       c.id_a = id(i);
       c.id_b = -1 - static_cast<std::int64_t>(w);
-      c.normal = -g.normal; // from the ball towards the wall
-      c.overlap = r(i) - math::dot(xi - g.point, g.normal);
+      c.normal = -touch.normal; // from the ball towards the wall
+      c.overlap = touch.overlap;
       c.point = xi + (r(i) - 0.5 * c.overlap) * c.normal;
       c.force = {wall_force(i, 3 * w), wall_force(i, 3 * w + 1), wall_force(i, 3 * w + 2)};
       out.push_back(c);
@@ -532,11 +533,19 @@ RunReport Simulation::run(const RunLimits& limits,
   const long first = m_engine->cycle;
   RunReport report{StopReason::CycleLimit, 0, 0.0, 0.0, 0.0, 0.0};
   double ratio = std::numeric_limits<double>::infinity();
+  // The first check of a run has no ledger to compare with (nor contact forces before the first
+  // cycle), so energy is audited from the second check on.
+  std::optional<EnergyLedger> ledger;
   for (;;) {
     const long done = m_engine->cycle - first;
     long chunk = limits.check_interval;
     if (limits.max_cycles) chunk = std::min(chunk, *limits.max_cycles - done);
-    if (chunk > 0) cycle(chunk);
+    if (chunk > 0) {
+      cycle(chunk);
+      const EnergyLedger now = energy_ledger(*m_engine);
+      if (ledger) check_energy_jump(*m_engine, *ledger, now);
+      ledger = now;
+    }
     const long total = m_engine->cycle - first;
     const double seconds = std::chrono::duration<double>(clock::now() - start).count();
     ratio = unbalanced_ratio(limits.measure);

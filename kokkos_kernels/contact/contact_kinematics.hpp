@@ -3,6 +3,8 @@
 // The pass that loops over contacts fills it; laws never read particle arrays.
 #include "math/vec3.hpp"
 
+#include <cmath>
+
 namespace mixdem::dem {
 
 struct ContactKinematics {
@@ -13,6 +15,9 @@ struct ContactKinematics {
   double radius_b = 0.0;
   double mass = 0.0; // effective (inertial) mass m_a m_b / (m_a + m_b); the ball's for walls
   double dt = 0.0;
+  // Mean angular velocity of the two entities (a wall does not spin), rad/s: its component along
+  // the normal turns the contact plane about the normal, which the shear force must follow.
+  math::Vec3 spin;
 };
 
 // Result of one law update: force on b (a receives the opposite), and the normal component, kept
@@ -37,23 +42,34 @@ struct ShearForceState {
 };
 
 // Incremental shear spring with Coulomb slip, shared by the linear and Hertz-Mindlin laws.
-// The stored shear force is first carried into the current contact plane (projection with the
-// magnitude kept, so a rolling contact neither gains nor loses shear force), then eq. (4.6)
-// adds -ks * dU^s, then eqs. (4.10)-(4.11) cap it at mu |F^n|.
+// The stored shear force is first carried into the current contact plane as PFC3D does (seed
+// 4.4.1, "the shear force is updated by rotating it into the new contact plane"): the tilt of the
+// normal by projection with the magnitude kept, so a rolling contact neither gains nor loses
+// shear force, and the turn about the normal by the mean spin of the two entities over the step
+// (a rotation about n of a vector in the plane). Then eq. (4.6) adds -ks * dU^s, then eqs.
+// (4.10)-(4.11) cap it at mu |F^n|.
 // Returns true when the contact slides.
 MIXDEM_HOST_DEVICE bool update_shear_force(math::Vec3& shear, const ContactKinematics& k, double ks,
                                            double friction, double normal_force) {
   const math::Vec3& n = k.normal;
-  const double old_magnitude = math::norm(shear);
+  // Squared norms, one square root per step here and none at the Coulomb test unless the
+  // contact slides (the square roots' latency dominated the pass once the cube root was gone).
+  const double old_magnitude2 = math::norm2(shear);
   shear -= math::dot(shear, n) * n;
-  const double projected = math::norm(shear);
-  if (projected > 0.0) shear *= old_magnitude / projected;
+  const double projected2 = math::norm2(shear);
+  if (projected2 > 0.0) shear *= std::sqrt(old_magnitude2 / projected2);
+  // Cayley form of the turn by theta = spin.n dt: exactly orthogonal (|F^s| kept), second order
+  // (it turns by 2 atan(theta / 2)), and no sin/cos per contact.
+  const double half_turn = 0.5 * math::dot(k.spin, n) * k.dt;
+  const double scale = 1.0 / (1.0 + half_turn * half_turn);
+  shear = ((1.0 - half_turn * half_turn) * scale) * shear +
+          (2.0 * half_turn * scale) * math::cross(n, shear);
   const math::Vec3 shear_velocity = k.velocity - math::dot(k.velocity, n) * n;
   shear -= (ks * k.dt) * shear_velocity;        // eq. (4.6), dU^s = V^s dt
   const double limit = friction * normal_force; // eq. (4.10)
-  const double magnitude = math::norm(shear);
-  if (magnitude > limit) {
-    shear *= magnitude > 0.0 ? limit / magnitude : 0.0; // eq. (4.11)
+  const double magnitude2 = math::norm2(shear);
+  if (magnitude2 > limit * limit) {
+    shear *= limit / std::sqrt(magnitude2); // eq. (4.11); magnitude2 > 0 here
     return true;
   }
   return false;

@@ -1,18 +1,22 @@
 #pragma once
-// One cycle of seed 4.2 in one pass: one thread per ball walks its full neighbour list and the
-// walls, fills ContactKinematics, lets the Law update that contact's history, sums the force and
-// moment on its own ball, and applies the law of motion to it. Positions and velocities are read
-// from the current buffers and written to `next`, so every ball sees its neighbours at the same
-// time level (a Jacobi sweep, identical to separate force and motion passes) with one kernel
-// launch per cycle. The loop knows nothing of the law's algebra; a law is any type with Pair,
-// State, state_size, load/store and update (see linear_law.hpp).
+// One cycle of seed 4.2 in two passes. The pair pass evaluates each ball-ball contact once, by
+// the ball owning it (the lower tag, entity a; neighbor/pair_slots.hpp): fills
+// ContactKinematics, lets the Law update that contact's history and leaves force and torque arm
+// in the pair's slot. The ball pass then has each ball gather its contacts from the slots in the
+// fixed order of its list segment, add its walls, sum its own force and moment (no atomics, the
+// same order on any thread count) and apply the law of motion to itself. Positions and
+// velocities are read from the current buffers and written to `next`, so every ball sees its
+// neighbours at the same time level (a Jacobi sweep). The loops know nothing of the law's
+// algebra; a law is any type with Pair, State, state_size, load/store and update (see
+// linear_law.hpp).
 //
-// Each ball-ball contact is evaluated by both balls in the canonical orientation (a = lower tag),
-// with the same instructions on the same inputs, so both copies of its history stay identical.
+// Measured against the single fused pass that evaluated every contact twice (once per ball):
+// bench/README.md, "DEM cycle".
 #include "kokkos_kernels/ball_state.hpp"
 #include "kokkos_kernels/contact/contact_kinematics.hpp"
+#include "kokkos_kernels/contact/wall_contact.hpp"
 #include "kokkos_kernels/integrate.hpp"
-#include "kokkos_kernels/neighbor/neighbor_list.hpp"
+#include "kokkos_kernels/neighbor/pair_slots.hpp"
 
 namespace mixdem::dem {
 
@@ -40,6 +44,67 @@ template <class Law> struct ForcePass {
     const int wall_count = static_cast<int>(walls.extent(0));
     const auto ball_table = ball_pairs;
     const auto wall_table = wall_pairs;
+    const PairResultView result = list.pair_result;
+    Kokkos::parallel_for(
+        "mixdem::ForcePass::pairs", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
+          const int last = list.offsets(i + 1);
+          // Owned entries (neighbour tag above ours) end the segment: walk back to the first one.
+          int e = last;
+          while (e > list.offsets(i) && list.slot(e - 1) >= 0)
+            --e;
+          if (e == last) return;
+          const math::Vec3 xa = load3(b.position, i);
+          const math::Vec3 va = load3(b.velocity, i);
+          const math::Vec3 wa = load3(b.angular_velocity, i);
+          const double ra = b.radius(i);
+          const double ma = b.inertial_mass(i);
+          const int mat_a = b.material(i);
+          for (; e < last; ++e) {
+            const int j = list.neighbors(e);
+            const int slot = list.slot(e);
+            const math::Vec3 d = box.minimum_image(load3(b.position, j) - xa);
+            const double rb = b.radius(j);
+            const double dist2 = math::norm2(d);
+            if (dist2 >= (ra + rb) * (ra + rb)) {
+              if (list.active(e)) {
+                for (int s = 0; s < Law::state_size; ++s)
+                  list.state(e, s) = 0.0;
+                list.active(e) = 0;
+                list.normal_force(e) = 0.0;
+              }
+              result(slot, kMagnitude) = -1.0;
+              continue;
+            }
+            const math::Vec3 vb = load3(b.velocity, j);
+            const math::Vec3 wb = load3(b.angular_velocity, j);
+            const double mb = b.inertial_mass(j);
+            const double dist = std::sqrt(dist2);
+            ContactKinematics k;
+            k.overlap = ra + rb - dist; // eq. (4.1)
+            k.normal = d / dist;
+            const double lever_a = ra - 0.5 * k.overlap; // eq. (4.4)
+            const double lever_b = rb - 0.5 * k.overlap;
+            k.velocity = (vb + math::cross(wb, -lever_b * k.normal)) -
+                         (va + math::cross(wa, lever_a * k.normal));
+            k.radius_a = ra;
+            k.radius_b = rb;
+            k.mass = ma * mb / (ma + mb);
+            k.dt = dt;
+            k.spin = 0.5 * (wa + wb);
+            typename Law::State st = Law::load(&list.state(e, 0));
+            const ContactForce out = Law::update(st, k, ball_table(mat_a, b.material(j)));
+            Law::store(st, &list.state(e, 0));
+            list.active(e) = 1;
+            list.normal_force(e) = out.normal;
+            const math::Vec3 torque = math::cross(k.normal, out.force);
+            for (int c = 0; c < 3; ++c) {
+              result(slot, kForceX + c) = out.force[c];
+              result(slot, kTorqueX + c) = torque[c];
+            }
+            result(slot, kHalfOverlap) = 0.5 * k.overlap;
+            result(slot, kMagnitude) = math::norm(out.force);
+          }
+        });
     Kokkos::parallel_reduce(
         "mixdem::ForcePass::run", StaticRange(0, n),
         KOKKOS_LAMBDA(int i, double& max_d2) {
@@ -49,74 +114,35 @@ template <class Law> struct ForcePass {
           const double ri = b.radius(i);
           const double mi = b.inertial_mass(i);
           const int mat_i = b.material(i);
-          const int tag_i = b.tag(i);
           math::Vec3 f{}, m{};
           double force_sum = 0.0, force_max = 0.0;
           int contacts = 0;
+          // Gather in segment (tag) order; the owner (a) receives -F, its partner (b) +F, and
+          // each the moment -(r - U^n / 2) n x F of its own lever, eq. (4.4).
           for (int e = list.offsets(i); e < list.offsets(i + 1); ++e) {
-            const int j = list.neighbors(e);
-            const math::Vec3 d = box.minimum_image(load3(b.position, j) - xi);
-            const double rj = b.radius(j);
-            const double dist2 = math::norm2(d);
-            if (dist2 >= (ri + rj) * (ri + rj)) {
-              if (list.active(e)) {
-                for (int s = 0; s < Law::state_size; ++s)
-                  list.state(e, s) = 0.0;
-                list.active(e) = 0;
-                list.normal_force(e) = 0.0;
-              }
-              continue;
-            }
-            const bool i_is_a = tag_i < b.tag(j);
-            const math::Vec3 vj = load3(b.velocity, j);
-            const math::Vec3 wj = load3(b.angular_velocity, j);
-            const math::Vec3 d_ab = i_is_a ? d : -d;
-            const math::Vec3 va = i_is_a ? vi : vj, vb = i_is_a ? vj : vi;
-            const math::Vec3 wa = i_is_a ? wi : wj, wb = i_is_a ? wj : wi;
-            const double ra = i_is_a ? ri : rj, rb = i_is_a ? rj : ri;
-            const double ma = i_is_a ? mi : b.inertial_mass(j);
-            const double mb = i_is_a ? b.inertial_mass(j) : mi;
-            const int mat_a = i_is_a ? mat_i : b.material(j);
-            const int mat_b = i_is_a ? b.material(j) : mat_i;
-            const double dist = std::sqrt(dist2);
-            ContactKinematics k;
-            k.overlap = ra + rb - dist; // eq. (4.1)
-            k.normal = d_ab / dist;
-            const double lever_a = ra - 0.5 * k.overlap; // eq. (4.4)
-            const double lever_b = rb - 0.5 * k.overlap;
-            k.velocity = (vb + math::cross(wb, -lever_b * k.normal)) -
-                         (va + math::cross(wa, lever_a * k.normal));
-            k.radius_a = ra;
-            k.radius_b = rb;
-            k.mass = ma * mb / (ma + mb);
-            k.dt = dt;
-            typename Law::State st = Law::load(&list.state(e, 0));
-            const ContactForce out = Law::update(st, k, ball_table(mat_a, mat_b));
-            Law::store(st, &list.state(e, 0));
-            list.active(e) = 1;
-            list.normal_force(e) = out.normal;
-            if (i_is_a) {
-              f -= out.force;
-              m += math::cross(lever_a * k.normal, -out.force);
-            } else {
-              f += out.force;
-              m += math::cross(-lever_b * k.normal, out.force);
-            }
-            const double magnitude = math::norm(out.force);
+            const int slot = list.slot(e);
+            const bool owner = slot >= 0;
+            const int r = owner ? slot : -1 - slot;
+            const double magnitude = result(r, kMagnitude);
+            if (magnitude < 0.0) continue;
+            const math::Vec3 force{result(r, kForceX), result(r, kForceX + 1),
+                                   result(r, kForceX + 2)};
+            const math::Vec3 torque{result(r, kTorqueX), result(r, kTorqueX + 1),
+                                    result(r, kTorqueX + 2)};
+            if (owner)
+              f -= force;
+            else
+              f += force;
+            m -= (ri - result(r, kHalfOverlap)) * torque;
             force_sum += magnitude;
             force_max = magnitude > force_max ? magnitude : force_max;
             ++contacts;
           }
           for (int w = 0; w < wall_count; ++w) {
             const WallGeometry& g = walls(w);
-            const math::Vec3 rel = xi - g.point;
-            const double distance = math::dot(rel, g.normal);
-            bool touching = ri - distance > 0.0 && distance > -ri;
-            if (touching && g.finite)
-              touching = std::fabs(math::dot(rel, g.u)) <= g.half_u &&
-                         std::fabs(math::dot(rel, g.v)) <= g.half_v;
+            const WallTouch touch = wall_touch(g, xi, ri);
             double* st_row = &wc.state(i, w * Law::state_size);
-            if (!touching) {
+            if (!touch.touching) {
               if (wc.active(i, w)) {
                 for (int s = 0; s < Law::state_size; ++s)
                   st_row[s] = 0.0;
@@ -127,14 +153,15 @@ template <class Law> struct ForcePass {
               continue;
             }
             ContactKinematics k;
-            k.overlap = ri - distance; // eq. (4.1), ball-wall
-            k.normal = g.normal;
+            k.overlap = touch.overlap; // eq. (4.1), ball-wall
+            k.normal = touch.normal;
             const double lever = ri - 0.5 * k.overlap;
             k.velocity = (vi + math::cross(wi, -lever * k.normal)) - g.velocity;
             k.radius_a = ri;
             k.radius_b = ri;
             k.mass = mi;
             k.dt = dt;
+            k.spin = 0.5 * wi; // the wall does not spin
             typename Law::State st = Law::load(st_row);
             const ContactForce out = Law::update(st, k, wall_table(w, mat_i));
             Law::store(st, st_row);

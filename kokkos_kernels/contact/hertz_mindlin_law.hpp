@@ -14,7 +14,11 @@ namespace mixdem::dem {
 struct HertzMindlinLaw {
   struct Pair {
     double normal_coefficient = 0.0; // 2 G sqrt(2) / (3 (1 - nu)), times sqrt(R~ U^n)
-    double shear_coefficient = 0.0;  // 2 (G^2 3 (1 - nu))^(1/3) / (2 - nu), times (R~ F^n)^(1/3)
+    // k^s above with F^n = normal_coefficient sqrt(R~ U^n) U^n, so (R~ F^n)^(1/3) =
+    // normal_coefficient^(1/3) sqrt(R~ U^n): 2 (G^2 3 (1 - nu) normal_coefficient)^(1/3) /
+    // (2 - nu), times sqrt(R~ U^n). The same k^s without a cube root per contact (glibc's cbrt
+    // was 35 % of a resting bed's cycle, bench/README.md).
+    double shear_coefficient = 0.0;
     double friction = 0.0;
     double normal_damping = 0.0, shear_damping = 0.0;
   };
@@ -26,8 +30,8 @@ struct HertzMindlinLaw {
   static Pair pair(const MaterialParams& a, const MaterialParams& b, bool a_is_wall) {
     const double g = a_is_wall ? b.shear_modulus : 0.5 * (a.shear_modulus + b.shear_modulus);
     const double nu = a_is_wall ? b.poisson_ratio : 0.5 * (a.poisson_ratio + b.poisson_ratio);
-    return {2.0 * g * std::sqrt(2.0) / (3.0 * (1.0 - nu)),
-            2.0 * std::cbrt(g * g * 3.0 * (1.0 - nu)) / (2.0 - nu),
+    const double normal = 2.0 * g * std::sqrt(2.0) / (3.0 * (1.0 - nu));
+    return {normal, 2.0 * std::cbrt(g * g * 3.0 * (1.0 - nu) * normal) / (2.0 - nu),
             a.friction < b.friction ? a.friction : b.friction,
             0.5 * (a.normal_damping + b.normal_damping), 0.5 * (a.shear_damping + b.shear_damping)};
   }
@@ -39,9 +43,10 @@ struct HertzMindlinLaw {
   MIXDEM_HOST_DEVICE static ContactForce update(State& st, const ContactKinematics& k,
                                                 const Pair& p) {
     const double r = equivalent_radius(k.radius_a, k.radius_b);
-    const double secant = p.normal_coefficient * std::sqrt(r * k.overlap);
+    const double contact_radius = std::sqrt(r * k.overlap);
+    const double secant = p.normal_coefficient * contact_radius;
     const double fn = secant * k.overlap;
-    const double ks = p.shear_coefficient * std::cbrt(r * fn);
+    const double ks = p.shear_coefficient * contact_radius;
     // Tangent normal stiffness dF/dU = 1.5 secant for the dashpot.
     return frictional_contact_force(st.shear, k, fn, 1.5 * secant, ks, p.friction, p.normal_damping,
                                     p.shear_damping);

@@ -7,9 +7,9 @@
 // after a rebuild.
 //
 // Why a full list: each ball then sums only its own force and moment, with no atomics and no
-// ScatterView, in a fixed order, so forces are bit-identical on any thread count. The price is
-// evaluating each contact twice; both copies evaluate it in the same canonical orientation (lower
-// tag first), so their histories stay bit-identical. Measured (bench/dem_bench.cpp,
+// ScatterView, in a fixed order, so forces are bit-identical on any thread count. Each contact is
+// still evaluated once, by the entry of the lower-tag ball, into a per-pair slot the other ball
+// reads (pair_slots.hpp, contact/force_pass.hpp); the other entry's history columns stay unused. Measured (bench/dem_bench.cpp,
 // BM_Accumulate*, Hertz normal force on an 80k-ball packing, process CPU time per pass, this
 // 2-core machine shared with other jobs): 1 thread full 3.1 ms vs half + ScatterView 2.1 ms;
 // 2 threads full 4.0 ms vs half + ScatterView 12.0 ms (the duplicated arrays' reset and
@@ -24,6 +24,9 @@ struct NeighborList {
   StateView state;     // law history per entry, canonical orientation
   Kokkos::View<char*, ExecSpace> active; // entry was in contact at the last force pass
   ScalarView normal_force;               // normal force at the last force pass, N
+  // One evaluation per contact (pair_slots.hpp): derived from the arrays above after each build.
+  IndexView slot;
+  Kokkos::View<double* [8], ExecSpace> pair_result;
   int entries() const { return static_cast<int>(neighbors.extent(0)); }
 };
 
