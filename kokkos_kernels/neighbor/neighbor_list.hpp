@@ -9,7 +9,8 @@
 // Why a full list: each ball then sums only its own force and moment, with no atomics and no
 // ScatterView, in a fixed order, so forces are bit-identical on any thread count. Each contact is
 // still evaluated once, by the entry of the lower-tag ball, into a per-pair slot the other ball
-// reads (pair_slots.hpp, contact/force_pass.hpp); the other entry's history columns stay unused. Measured (bench/dem_bench.cpp,
+// reads (pair_slots.hpp, contact/force_pass.hpp); the other entry's history columns stay unused.
+// Full list against a half list whose forces scatter to both balls, measured (bench/dem_bench.cpp,
 // BM_Accumulate*, Hertz normal force on an 80k-ball packing, process CPU time per pass, this
 // 2-core machine shared with other jobs): 1 thread full 3.1 ms vs half + ScatterView 2.1 ms;
 // 2 threads full 4.0 ms vs half + ScatterView 12.0 ms (the duplicated arrays' reset and
