@@ -13,6 +13,11 @@ namespace mixdem::dem {
 
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using StaticRange = Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Static>>;
+// For the cycle's passes, whose work per ball varies along the spatial order (a settling bed has
+// its contacts at the bottom, free-falling balls above): chunks handed out as threads free up.
+// Each ball's result is independent of who computes it, so the schedule cannot change results.
+using DynamicRange = Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>;
+constexpr int kDynamicChunk = 512;
 using Vec3View = Kokkos::View<double* [3], ExecSpace>;
 using ScalarView = Kokkos::View<double*, ExecSpace>;
 using IndexView = Kokkos::View<int*, ExecSpace>;

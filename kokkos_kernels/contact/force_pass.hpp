@@ -46,7 +46,8 @@ template <class Law> struct ForcePass {
     const auto wall_table = wall_pairs;
     const PairResultView result = list.pair_result;
     Kokkos::parallel_for(
-        "mixdem::ForcePass::pairs", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
+        "mixdem::ForcePass::pairs", DynamicRange(0, n, Kokkos::ChunkSize(kDynamicChunk)),
+        KOKKOS_LAMBDA(int i) {
           const int last = list.offsets(i + 1);
           // Owned entries (neighbour tag above ours) end the segment: walk back to the first one.
           int e = last;
@@ -106,7 +107,7 @@ template <class Law> struct ForcePass {
           }
         });
     Kokkos::parallel_reduce(
-        "mixdem::ForcePass::run", StaticRange(0, n),
+        "mixdem::ForcePass::run", DynamicRange(0, n, Kokkos::ChunkSize(kDynamicChunk)),
         KOKKOS_LAMBDA(int i, double& max_d2) {
           const math::Vec3 xi = load3(b.position, i);
           const math::Vec3 vi = load3(b.velocity, i);
