@@ -153,25 +153,23 @@ TEST(Bed, HistoryIdenticalAcrossForcedRebuildsSlow) {
   EXPECT_EQ(state_text(plain), state_text(rebuilt));
 }
 
-// Writes the state after 400 cycles where MIXDEM_STATE_FILE says; run by the test below in a
-// child process per thread count.
-TEST(ThreadCounts, WriteState) {
-  const char* path = std::getenv("MIXDEM_STATE_FILE");
-  if (!path) GTEST_SKIP() << "helper of ThreadCounts.SameStateOn1And2ThreadsSlow";
-  auto [model, particles] = bed(false, 2);
-  Simulation sim(model, particles);
-  sim.cycle(400);
-  std::ofstream(path) << state_text(sim);
-}
-
 // Each ball sums its own contacts in tag order, so not only the pair sets but the whole state is
 // independent of the thread count (only reductions such as kinetic_energy() and the
-// unbalanced-force mean may differ in the last bits between 1 and 2 threads).
+// unbalanced-force mean may differ in the last bits between 1 and 2 threads). The test runs itself
+// in a child process per thread count; a child (MIXDEM_STATE_FILE set) writes its state after 400
+// cycles there and stops.
 TEST(ThreadCounts, SameStateOn1And2ThreadsSlow) {
+  if (const char* path = std::getenv("MIXDEM_STATE_FILE")) {
+    auto [model, particles] = bed(false, 2);
+    Simulation sim(model, particles);
+    sim.cycle(400);
+    std::ofstream(path) << state_text(sim);
+    return;
+  }
   std::string text[2];
   for (int t = 1; t <= 2; ++t)
-    text[t - 1] = testing::state_from_child("ThreadCounts.WriteState", "MIXDEM_STATE_FILE", t,
-                                            ::testing::TempDir());
+    text[t - 1] = testing::state_from_child("ThreadCounts.SameStateOn1And2ThreadsSlow",
+                                            "MIXDEM_STATE_FILE", t, ::testing::TempDir());
   EXPECT_GT(text[0].size(), 1000u);
   EXPECT_EQ(text[0], text[1]);
 }

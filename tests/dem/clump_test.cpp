@@ -322,22 +322,21 @@ std::string state_text(const Simulation& sim) {
   return s.str();
 }
 
-TEST(ClumpThreads, WriteState) {
-  const char* path = std::getenv("MIXDEM_CLUMP_STATE_FILE");
-  if (!path) GTEST_SKIP() << "helper of ClumpThreads.SameStateOn1And2ThreadsSlow";
-  auto [model, particles] = clump_box();
-  Simulation sim(model, particles);
-  sim.cycle(600);
-  std::ofstream(path) << state_text(sim);
-}
-
 // One thread per clump in a fixed pebble order and full neighbour lists: the state, clumps
-// included, is bit-identical on 1 and 2 threads.
+// included, is bit-identical on 1 and 2 threads. The test runs itself in a child process per
+// thread count; a child (MIXDEM_CLUMP_STATE_FILE set) writes its state after 600 cycles and stops.
 TEST(ClumpThreads, SameStateOn1And2ThreadsSlow) {
+  if (const char* path = std::getenv("MIXDEM_CLUMP_STATE_FILE")) {
+    auto [model, particles] = clump_box();
+    Simulation sim(model, particles);
+    sim.cycle(600);
+    std::ofstream(path) << state_text(sim);
+    return;
+  }
   std::string text[2];
   for (int t = 1; t <= 2; ++t)
-    text[t - 1] = testing::state_from_child("ClumpThreads.WriteState", "MIXDEM_CLUMP_STATE_FILE", t,
-                                            ::testing::TempDir());
+    text[t - 1] = testing::state_from_child("ClumpThreads.SameStateOn1And2ThreadsSlow",
+                                            "MIXDEM_CLUMP_STATE_FILE", t, ::testing::TempDir());
   EXPECT_GT(text[0].size(), 1000u);
   EXPECT_NE(text[0].find(" 0 "), std::string::npos) << "no pebble in the state";
   EXPECT_EQ(text[0], text[1]);
