@@ -23,7 +23,8 @@
 // (perf, 1 thread): force+motion pass 40 %, neighbour search 44 % (count + fill, before the
 // single-search scratch), permutations 3 %. Neighbour build, CPU per build of ~40k balls, 1
 // thread: ratio 1 22 ms, 4 44 ms, 16 69 ms, 50 41 ms (4-6 levels; flat within 3x over 50x in
-// size ratio).
+// size ratio). The second session's cycle changes and the scaling runs: bench/README.md, "DEM
+// cycle".
 #if defined(MIXDEM_WITH_DEM)
 #include "host/dem/simulation.hpp"
 #include "kokkos_kernels/neighbor/geometry_upload.hpp"
@@ -187,15 +188,9 @@ int settle(const std::string& path) {
   return 0;
 }
 
-void BM_HertzBed(benchmark::State& state) {
-  double height = 0.0;
-  const char* cache = std::getenv("MIXDEM_BENCH_BED");
-  const ParticleSet particles =
-      cache ? read_bed(cache, &height) : unsettled_bed(static_cast<int>(state.range(0)), &height);
-  Simulation sim(box_model(height, 30e9), particles);
-  sim.cycle(200); // let the initial overlaps relax into a contact network
+// Times `cycles` cycles per iteration and sets the counters every cycle benchmark reports.
+void time_cycles(benchmark::State& state, Simulation& sim, int cycles) {
   const long builds_before = sim.neighbor_builds();
-  const int cycles = 20;
   long total = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -204,13 +199,23 @@ void BM_HertzBed(benchmark::State& state) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     total += cycles;
   }
-  const double n = static_cast<double>(particles.size());
+  const double n = static_cast<double>(sim.particles().size());
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * cycles, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["balls"] = n;
   state.counters["contacts_per_ball"] = 2.0 * sim.contact_count() / n;
   state.counters["rebuilds_per_1000_cycles"] =
       1000.0 * (sim.neighbor_builds() - builds_before) / static_cast<double>(total);
+}
+
+void BM_HertzBed(benchmark::State& state) {
+  double height = 0.0;
+  const char* cache = std::getenv("MIXDEM_BENCH_BED");
+  const ParticleSet particles =
+      cache ? read_bed(cache, &height) : unsettled_bed(static_cast<int>(state.range(0)), &height);
+  Simulation sim(box_model(height, 30e9), particles);
+  sim.cycle(200); // let the initial overlaps relax into a contact network
+  time_cycles(state, sim, 20);
 }
 BENCHMARK(BM_HertzBed)->Arg(80000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
@@ -247,24 +252,9 @@ void BM_RestingLattice(benchmark::State& state) {
   Simulation sim(model, particles);
   sim.cycle(200);
   const long rss_after = resident_bytes();
-  const long builds_before = sim.neighbor_builds();
-  const int cycles = target >= 1000000 ? 10 : 50;
-  long total = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.cycle(cycles);
-    state.SetIterationTime(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    total += cycles;
-  }
-  const double n = static_cast<double>(particles.size());
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(n * cycles, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["balls"] = n;
-  state.counters["bytes_per_ball"] = static_cast<double>(rss_after - rss_before) / n;
-  state.counters["contacts_per_ball"] = 2.0 * sim.contact_count() / n;
-  state.counters["rebuilds_per_1000_cycles"] =
-      1000.0 * (sim.neighbor_builds() - builds_before) / static_cast<double>(total);
+  time_cycles(state, sim, target >= 1000000 ? 10 : 50);
+  state.counters["bytes_per_ball"] =
+      static_cast<double>(rss_after - rss_before) / static_cast<double>(particles.size());
 }
 BENCHMARK(BM_RestingLattice)
     ->Arg(10000)
