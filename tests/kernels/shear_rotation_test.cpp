@@ -54,14 +54,16 @@ RotatedPair rotate_pair(const math::Vec3& omega, double total_angle, int steps) 
   return {st.shear, math::rotate(q, shear0), math::norm(shear0)};
 }
 
-// Spin about the normal and tilt of the normal at once (omega has both components). The
-// magnitude is kept to rounding; the direction to the splitting error of one step per step,
-// about (angle per step) x (total angle) = 5e-4 rad here, so 2e-3 of |F^s| is the tolerance.
+// Spin about the normal and tilt of the normal at once (omega has both components, 0.68 of it
+// along the initial normal). The magnitude is kept to rounding; the direction to first order in
+// the step (tilt by projection, then turn about the new normal): 1.6e-4 of |F^s| at 500 steps,
+// 4.0e-5 at 2000, 1.0e-5 at 8000, so 1e-4 at 2000 steps. Without the turn about the normal the
+// miss is 0.67 |F^s|, with it reversed 1.26 |F^s|.
 TEST(ShearRotation, RigidRotationKeepsMagnitudeAndTurnsWithThePair) {
-  const math::Vec3 omega{0.4, -0.3, 1.1};
+  const math::Vec3 omega{1.0, 0.5, 0.6};
   const RotatedPair p = rotate_pair(omega, 1.0, 2000);
   EXPECT_NEAR(math::norm(p.shear) / p.magnitude, 1.0, 1e-12);
-  EXPECT_LT(math::norm(p.shear - p.expected), 2e-3 * p.magnitude);
+  EXPECT_LT(math::norm(p.shear - p.expected), 1e-4 * p.magnitude);
 }
 
 // Pure spin about the contact normal: the plane does not tilt, so only the spin term can turn the
