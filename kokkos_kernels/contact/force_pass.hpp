@@ -73,7 +73,7 @@ template <class Law> struct ForcePass {
                 list.active(e) = 0;
                 list.normal_force(e) = 0.0;
               }
-              result(slot, kMagnitude) = -1.0;
+              list.pair_touching(slot) = 0;
               continue;
             }
             const math::Vec3 vb = load3(b.velocity, j);
@@ -104,6 +104,7 @@ template <class Law> struct ForcePass {
             }
             result(slot, kHalfOverlap) = 0.5 * k.overlap;
             result(slot, kMagnitude) = math::norm(out.force);
+            list.pair_touching(slot) = 1;
           }
         });
     Kokkos::parallel_reduce(
@@ -124,8 +125,8 @@ template <class Law> struct ForcePass {
             const int slot = list.slot(e);
             const bool owner = slot >= 0;
             const int r = owner ? slot : -1 - slot;
+            if (!list.pair_touching(r)) continue;
             const double magnitude = result(r, kMagnitude);
-            if (magnitude < 0.0) continue;
             const math::Vec3 force{result(r, kForceX), result(r, kForceX + 1),
                                    result(r, kForceX + 2)};
             const math::Vec3 torque{result(r, kTorqueX), result(r, kTorqueX + 1),

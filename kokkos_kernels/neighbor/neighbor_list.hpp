@@ -28,6 +28,7 @@ struct NeighborList {
   // One evaluation per contact (pair_slots.hpp): derived from the arrays above after each build.
   IndexView slot;
   Kokkos::View<double* [8], ExecSpace> pair_result;
+  Kokkos::View<char*, ExecSpace> pair_touching; // per slot, so a gather skips a gap in L1/L2
   int entries() const { return static_cast<int>(neighbors.extent(0)); }
 };
 

@@ -12,9 +12,10 @@
 
 namespace mixdem::dem {
 
-// What the pair pass leaves for the gather pass, per pair: the force on b, the torque arm
-// product n x F (ball k's moment is -(r_k - U^n / 2) n x F for both balls), U^n / 2, and |F|
-// (negative when the pair is not touching).
+// What the pair pass leaves for the gather pass, per touching pair: the force on b, the torque
+// arm product n x F (ball k's moment is -(r_k - U^n / 2) n x F for both balls), U^n / 2, and |F|.
+// Whether the pair touches sits apart in pair_touching (1 byte per pair instead of a 64-byte
+// slot line per gap): perf on a falling model-3 bed put 25 % of the gather on that load.
 enum PairResultField : int {
   kForceX = 0,
   kTorqueX = 3,
@@ -42,6 +43,7 @@ inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
                 list.entries());
   list.pair_result = PairResultView(
       Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), pairs);
+  list.pair_touching = Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", pairs);
   const IndexView slot = list.slot;
   Kokkos::parallel_for(
       "mixdem::pair_slots::assign", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
