@@ -30,8 +30,9 @@ TEST(AgencyCriteria, RestrictedZonePointsLieOnTheMaximumDensityLine) {
   for (double nmas : {9.5, 12.5, 19.0}) {
     const double dmax = *next_larger_standard_sieve(nmas);
     for (const SieveLimit& s : superpave_restricted_zone(nmas))
-      if (*s.limits.min == *s.limits.max)
+      if (*s.limits.min == *s.limits.max) {
         EXPECT_NEAR(*s.limits.min, max_density_passing(s.opening_mm, dmax), 0.06) << nmas;
+      }
   }
   // The trial blend passes below the 12.5 mm zone (1.18 mm: 19 < 25.6).
   EXPECT_TRUE(check_restricted_zone(test::trial_blend(), 12.5).pass);

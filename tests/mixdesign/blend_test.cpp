@@ -35,7 +35,9 @@ TEST(Blend, ReproducesTableC1CombinedColumn) {
   const std::vector<double> printed = {100, 96, 85, 45, 29, 19, 14, 10, 7, 5.8};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_NEAR(r.by_mass.points()[i].percent_passing, expected[i], 1e-9) << i;
-    if (i != 1) EXPECT_NEAR(r.by_mass.points()[i].percent_passing, printed[i], 0.5) << i;
+    if (i != 1) {
+      EXPECT_NEAR(r.by_mass.points()[i].percent_passing, printed[i], 0.5) << i;
+    }
   }
   // The "Proportion" columns: e.g. X at 9.5 mm 0.3 * 60 = 18, Z at 4.75 mm 0.2 * 66 = 13.2.
   EXPECT_NEAR(r.contribution[0][2], 18.0, 1e-12);
