@@ -290,6 +290,17 @@ double clump_kinetic_energy(const Engine& e) {
   return energy;
 }
 
+double clump_potential_energy(const Engine& e) {
+  const ClumpViews v = e.clumps;
+  const math::Vec3 g = e.model.gravity;
+  double energy = 0.0;
+  Kokkos::parallel_reduce(
+      "mixdem::clump_potential_energy", StaticRange(0, v.size()),
+      KOKKOS_LAMBDA(int k, double& sum) { sum -= v.mass(k) * math::dot(g, load3(v.position, k)); },
+      energy);
+  return energy;
+}
+
 ClumpUnbalanced clump_unbalanced(const Engine& e) {
   const ClumpViews v = e.clumps;
   const math::Vec3 g = e.model.gravity;

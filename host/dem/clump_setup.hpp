@@ -41,6 +41,9 @@ std::vector<ClumpBody> download_clumps(const Engine& e);
 // Translational + rotational kinetic energy of the clumps (true masses unless density scaling).
 double clump_kinetic_energy(const Engine& e);
 
+// Gravitational potential energy of the clumps, -sum M g . X (true masses), J.
+double clump_potential_energy(const Engine& e);
+
 // Largest and summed |F + M g| over the clumps, their count (unbalanced-force ratio, seed 5.2).
 struct ClumpUnbalanced {
   double max = 0.0, sum = 0.0;

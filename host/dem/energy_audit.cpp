@@ -1,5 +1,6 @@
 #include "host/dem/energy_audit.hpp"
 
+#include "host/dem/clump_setup.hpp"
 #include "kokkos_kernels/contact/wall_contact.hpp"
 
 #include <fmt/format.h>
@@ -27,9 +28,11 @@ EnergyLedger energy_ledger(const Engine& e) {
         const math::Vec3 xi = load3(b.position, i);
         const double ri = b.radius(i);
         const double m = b.inertial_mass(i);
-        kinetic += 0.5 * m * math::norm2(load3(b.velocity, i)) +
-                   0.5 * b.inertia(i) * math::norm2(load3(b.angular_velocity, i));
-        potential -= b.mass(i) * math::dot(g, xi);
+        if (!(b.fixity(i) & ClumpPebble)) { // a pebble's share is its clump's, added below
+          kinetic += 0.5 * m * math::norm2(load3(b.velocity, i)) +
+                     0.5 * b.inertia(i) * math::norm2(load3(b.angular_velocity, i));
+          potential -= b.mass(i) * math::dot(g, xi);
+        }
         if (listed)
           for (int c = list.offsets(i); c < list.offsets(i + 1); ++c) {
             if (list.slot(c) < 0 || !list.active(c)) continue; // each pair once, by its owner
@@ -47,6 +50,8 @@ EnergyLedger energy_ledger(const Engine& e) {
         }
       },
       out.kinetic, out.potential, out.elastic, out.wall_power);
+  out.kinetic += clump_kinetic_energy(e);
+  out.potential += clump_potential_energy(e);
   return out;
 }
 
