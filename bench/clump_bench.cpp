@@ -14,6 +14,7 @@
 // radius on a cubic lattice with the same overlap; columns 2.5 times as tall as wide. Results:
 // docs/clumps.md.
 #if defined(MIXDEM_WITH_DEM)
+#include "bench/bench_context.hpp"
 #include "host/dem/simulation.hpp"
 #include "host/shape/mass_properties.hpp"
 
@@ -200,8 +201,7 @@ int main(int argc, char** argv) {
   Kokkos::Tools::Experimental::set_begin_parallel_reduce_callback(mixdem::dem::begin_reduce);
   Kokkos::Tools::Experimental::set_end_parallel_reduce_callback(mixdem::dem::end_reduce);
   benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("kokkos_concurrency",
-                              std::to_string(Kokkos::DefaultExecutionSpace().concurrency()));
+  mixdem::bench::add_kokkos_context();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

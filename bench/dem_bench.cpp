@@ -26,6 +26,7 @@
 // size ratio). The second session's cycle changes and the scaling runs: bench/README.md, "DEM
 // cycle".
 #if defined(MIXDEM_WITH_DEM)
+#include "bench/bench_context.hpp"
 #include "host/dem/simulation.hpp"
 #include "kokkos_kernels/neighbor/geometry_upload.hpp"
 #include "kokkos_kernels/neighbor/neighbor_list.hpp"
@@ -420,10 +421,7 @@ int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   if (const char* path = std::getenv("MIXDEM_BENCH_SETTLE")) return mixdem::dem::settle(path);
   benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("kokkos_execution_space", Kokkos::DefaultExecutionSpace::name());
-  benchmark::AddCustomContext("kokkos_concurrency",
-                              std::to_string(Kokkos::DefaultExecutionSpace().concurrency()));
-  benchmark::AddCustomContext("kokkos_version", std::to_string(KOKKOS_VERSION));
+  mixdem::bench::add_kokkos_context();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -1,10 +1,10 @@
 // Design workflow benchmark: one full `mixdem design inputs/design/appendix_c.toml --json` in
 // process (read and validate the deck, the six steps of appendix C incl. 24 |E*| grid points and
 // the adjustment moves, JSON and text reports). Issue 3 asks for < 20 ms wall per run.
+#include "bench/bench_context.hpp"
 #include "host/cli/design_deck.hpp"
 #include "host/cli/design_report.hpp"
 #include "host/cli/output.hpp"
-#include "mixdem_version.hpp"
 #include "mixdesign/design_workflow.hpp"
 #include "mixdesign/gradation_optimizer.hpp"
 
@@ -50,8 +50,7 @@ BENCHMARK(BM_OptimizeAppendixC)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("mixdem_version", mixdem::version_string);
-  benchmark::AddCustomContext("build_type", mixdem::build_type);
+  mixdem::bench::add_build_context();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

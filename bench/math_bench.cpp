@@ -1,8 +1,8 @@
 // Math-layer benchmarks: the regression fit every |E*| master curve needs, and the closed-form
 // principal values that stress post-processing calls per particle or per contact.
+#include "bench/bench_context.hpp"
 #include "math/least_squares.hpp"
 #include "math/sym_tensor.hpp"
-#include "mixdem_version.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -91,8 +91,7 @@ BENCHMARK(BM_PrincipalValues)->Unit(benchmark::kMicrosecond);
 
 int main(int argc, char** argv) {
   // Math layer only: no Kokkos here, so the context is the build, not an execution space.
-  benchmark::AddCustomContext("mixdem_version", mixdem::version_string);
-  benchmark::AddCustomContext("build_type", mixdem::build_type);
+  mixdem::bench::add_build_context();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

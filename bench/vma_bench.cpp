@@ -1,6 +1,7 @@
 // VMA prediction throughput, eq. (5.12): the optimizer and DEM sweeps evaluate it millions of
 // times, so the predictor's hot path (VmaPredictor::vma_fraction) must not allocate.
 // Target (issue 3): >= 5 million gradations/s on one core.
+#include "bench/bench_context.hpp"
 #include "mixdesign/fv_table.hpp"
 #include "mixdesign/gradation.hpp"
 #include "mixdesign/vma_predictor.hpp"
@@ -62,6 +63,7 @@ BENCHMARK(BM_VmaPrediction)->Arg(1024)->Arg(65536);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  mixdem::bench::add_build_context();
   benchmark::AddCustomContext("predictor",
                               "VmaPredictor::vma_fraction, f_v table coarse-regression");
   benchmark::AddCustomContext("threads", "1 (single core)");
