@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Helpers whose heavy templates (<regex>, nlohmann's parser) are compiled once for all programs.
+add_library(mixdem_test_support STATIC support/text_edit.cpp)
+target_link_libraries(mixdem_test_support PUBLIC nlohmann_json::nlohmann_json)
+target_include_directories(mixdem_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+
 # One test program per source folder, its files globbed so each folder owns its tests.
 # main_lib: GTest::gtest_main, or mixdem_kokkos_test_main for programs that need Kokkos initialised.
 function(mixdem_test_program name dir main_lib)
@@ -8,7 +13,7 @@ function(mixdem_test_program name dir main_lib)
     return()
   endif()
   add_executable(${name} ${srcs})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest ${main_lib})
+  target_link_libraries(${name} PRIVATE ${ARGN} mixdem_test_support GTest::gtest ${main_lib})
   target_compile_definitions(${name} PRIVATE MIXDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MIXDEM_BINARY="$<TARGET_FILE:mixdem>")
 endfunction()
@@ -28,7 +33,9 @@ if(TARGET test_cli)
 endif()
 
 if(MIXDEM_ENABLE_DEM)
-  # Kokkos programs run twice, on 1 and 2 OpenMP threads (Cabana-style per-backend runs).
+  # Kokkos programs run twice, on 1 and 2 OpenMP threads (Cabana-style per-backend runs). A
+  # 2-thread test claims 2 of ctest's -j slots: oversubscribed OpenMP threads wait out a scheduler
+  # slice at every barrier (a 3 s clump test took 176 s next to another 2-thread test).
   add_library(mixdem_kokkos_test_main STATIC support/kokkos_test_main.cpp)
   target_link_libraries(mixdem_kokkos_test_main PUBLIC GTest::gtest mixdem_kernels)
   mixdem_test_program(test_kernels kernels mixdem_kokkos_test_main mixdem_kernels)
@@ -37,7 +44,7 @@ if(MIXDEM_ENABLE_DEM)
     if(TARGET ${t})
       foreach(n 1 2)
         gtest_discover_tests(${t} DISCOVERY_TIMEOUT 120 TEST_SUFFIX .omp${n}
-          PROPERTIES ENVIRONMENT OMP_NUM_THREADS=${n} LABELS kokkos)
+          PROPERTIES ENVIRONMENT OMP_NUM_THREADS=${n} PROCESSORS ${n} LABELS kokkos)
       endforeach()
     endif()
   endforeach()

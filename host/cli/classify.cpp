@@ -44,20 +44,20 @@ std::string range_text(const nlohmann::json& r) {
 }
 } // namespace
 
-Command register_classify(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_classify(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "classify", "Classify a gradation: Pdc and type (seed 5.4, Table 8-1), Bailey ratios, power "
                   "law, Superpave control points");
-  sub->footer("Examples:\n"
-              "  mixdem classify --passing 19=100,12.5=96,9.5=85,4.75=45,2.36=29,1.18=19,0.6=14,"
-              "0.3=10,0.15=7,0.075=5.9\n"
-              "  mixdem classify --passing ... --nmps 12.5 --restricted-zone --json");
+  sub.footer("Examples:\n"
+             "  mixdem classify --passing 19=100,12.5=96,9.5=85,4.75=45,2.36=29,1.18=19,0.6=14,"
+             "0.3=10,0.15=7,0.075=5.9\n"
+             "  mixdem classify --passing ... --nmps 12.5 --restricted-zone --json");
   auto opts = std::make_shared<ClassifyOptions>();
   add_gradation_options(sub, opts->input);
-  sub->add_option("--dividing-sieve", opts->dividing_sieve_mm,
-                  "Power law: smallest sieve of the coarse portion, mm (default 2.36)");
-  sub->add_flag("--restricted-zone", opts->restricted_zone,
-                "Also check the (withdrawn) Superpave restricted zone");
+  sub.add_option("--dividing-sieve", opts->dividing_sieve_mm,
+                 "Power law: smallest sieve of the coarse portion, mm (default 2.36)");
+  sub.add_flag("--restricted-zone", opts->restricted_zone,
+               "Also check the (withdrawn) Superpave restricted zone");
   return {
       sub, [opts](const CliContext& ctx) {
         const mix::Gradation g = opts->input.gradation();

@@ -176,11 +176,11 @@ int run_populate(const PopulateOptions& o, const CliContext& ctx) {
 
 } // namespace
 
-Command register_clump(CLI::App& app) {
-  auto* sub = app.add_subcommand("clump", "Clump templates of angular aggregates (seed 9.2)");
-  sub->require_subcommand(1);
+Command register_clump(Subcommand app) {
+  Subcommand sub = app.add_subcommand("clump", "Clump templates of angular aggregates (seed 9.2)");
+  sub.require_subcommand(1);
 
-  auto* make = sub->add_subcommand(
+  Subcommand make = sub.add_subcommand(
       "make",
       "Make a clump template from three binary silhouettes of one particle.\n"
       "Views (seed 9.2.2, UIAIA): front = x-y plane, side = y-z plane, top = z-x plane; in each\n"
@@ -197,30 +197,30 @@ Command register_clump(CLI::App& app) {
       "Example: mixdem clump make --views front.png side.png top.png --spheres 14 --size 9.5mm "
       "-o x.toml --json");
   auto mo = std::make_shared<MakeOptions>();
-  make->add_option("--views", mo->views, "front side top images")->required()->expected(3);
-  make->add_option("--spheres", mo->spheres, "number of pebbles (default 14)");
-  make->add_option("--tolerance", mo->tolerance,
-                   "instead: add pebbles until the uncovered hull fraction is at most this");
-  make->add_option("--size", mo->size, "sieve size, e.g. 9.5mm")->required();
-  make->add_option("-o,--output", mo->output, "template file to write (TOML)")->required();
-  make->add_option("--name", mo->name, "template name (default: the output path)");
-  make->add_option("--resolution", mo->resolution,
-                   "hull voxels along the longest extent (default 40)");
+  make.add_option("--views", mo->views, "front side top images").required().expected(3);
+  make.add_option("--spheres", mo->spheres, "number of pebbles (default 14)");
+  make.add_option("--tolerance", mo->tolerance,
+                  "instead: add pebbles until the uncovered hull fraction is at most this");
+  make.add_option("--size", mo->size, "sieve size, e.g. 9.5mm").required();
+  make.add_option("-o,--output", mo->output, "template file to write (TOML)").required();
+  make.add_option("--name", mo->name, "template name (default: the output path)");
+  make.add_option("--resolution", mo->resolution,
+                  "hull voxels along the longest extent (default 40)");
 
-  auto* library = sub->add_subcommand(
+  Subcommand library = sub.add_subcommand(
       "library",
       "Regenerate the synthetic angularity library: five AI groups (375-450, 450-525, 525-600,\n"
       "600-675, >675; seed Figure 9-7), --per-group templates each, from seeded synthetic\n"
       "particles rendered to PNG views and run through `clump make`'s pipeline.\n"
       "Example: mixdem clump library --seed 1 --per-group 3 -o inputs/clumps");
   auto lo = std::make_shared<LibraryOptions>();
-  library->add_option("--seed", lo->seed, "generator seed (default 1)");
-  library->add_option("--per-group", lo->per_group, "templates per AI group (default 3)");
-  library->add_option("--spheres", lo->spheres, "pebbles per template (default 14)");
-  library->add_option("--size", lo->size, "sieve size of the templates (default 9.5 mm)");
-  library->add_option("-o,--output", lo->output, "library directory")->required();
+  library.add_option("--seed", lo->seed, "generator seed (default 1)");
+  library.add_option("--per-group", lo->per_group, "templates per AI group (default 3)");
+  library.add_option("--spheres", lo->spheres, "pebbles per template (default 14)");
+  library.add_option("--size", lo->size, "sieve size of the templates (default 9.5 mm)");
+  library.add_option("-o,--output", lo->output, "library directory").required();
 
-  auto* populate = sub->add_subcommand(
+  Subcommand populate = sub.add_subcommand(
       "populate",
       "Place a seeded, overlap-free population of clumps from a gradation and an AI\n"
       "distribution. Deck: [population] seed, box = [x, y, z], library = \"library.toml\"\n"
@@ -229,12 +229,12 @@ Command register_clump(CLI::App& app) {
       "(pose per clump) and <out>_pebbles.csv (world-frame pebbles).\n"
       "Example: mixdem clump populate inputs/clumps/population_example.toml -o bed");
   auto po = std::make_shared<PopulateOptions>();
-  populate->add_option("deck", po->deck, "population deck (TOML)")->required();
-  populate->add_option("-o,--output", po->output, "output prefix")->required();
+  populate.add_option("deck", po->deck, "population deck (TOML)").required();
+  populate.add_option("-o,--output", po->output, "output prefix").required();
 
   return {sub, [make, library, mo, lo, populate, po](const CliContext& ctx) {
-            if (make->parsed()) return run_make(*mo, ctx);
-            if (populate->parsed()) return run_populate(*po, ctx);
+            if (make.parsed()) return run_make(*mo, ctx);
+            if (populate.parsed()) return run_populate(*po, ctx);
             return run_library(*lo, ctx);
           }};
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The subcommand contract: each file in host/cli/ registers one subcommand on the app and returns
 // what to run once parsing succeeded. Options shared by all subcommands live in CliContext.
-#include <CLI/CLI.hpp>
+#include "host/cli/arguments.hpp"
 
 #include <functional>
 #include <string>
@@ -14,12 +14,12 @@ struct CliContext {
 };
 
 struct Command {
-  CLI::App* app = nullptr;
+  Subcommand app;
   std::function<int(const CliContext&)> run; // returns the exit status
 };
 
 // Registered in commands.cpp, one line per subcommand file.
-std::vector<Command> register_commands(CLI::App& app);
+std::vector<Command> register_commands(Subcommand app);
 
 // Runs the whole CLI (used by main and by tests): parses, dispatches, maps errors to exit 2.
 int run_cli(int argc, const char* const* argv);

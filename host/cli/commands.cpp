@@ -3,7 +3,7 @@
 
 namespace mixdem::cli {
 
-std::vector<Command> register_commands(CLI::App& app) {
+std::vector<Command> register_commands(Subcommand app) {
   std::vector<Command> c;
   // Mix design calculators and workflow: one line each, e.g. c.push_back(register_vma(app));
   c.push_back(register_design(app));

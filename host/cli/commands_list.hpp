@@ -4,19 +4,19 @@
 #include "host/cli/command.hpp"
 
 namespace mixdem::cli {
-Command register_design(CLI::App& app);
-Command register_optimize(CLI::App& app);
-Command register_measure(CLI::App& app); // host/cli/dem/, DEM builds only
-Command register_pack(CLI::App& app);    // host/cli/dem/, DEM builds only
+Command register_design(Subcommand app);
+Command register_optimize(Subcommand app);
+Command register_measure(Subcommand app); // host/cli/dem/, DEM builds only
+Command register_pack(Subcommand app);    // host/cli/dem/, DEM builds only
 
-Command register_clump(CLI::App& app); // clump.cpp: clump make, clump library
+Command register_clump(Subcommand app); // clump.cpp: clump make, clump library
 
-Command register_vma(CLI::App& app);      // host/cli/vma.cpp
-Command register_classify(CLI::App& app); // host/cli/classify.cpp
-Command register_fit_fv(CLI::App& app);   // host/cli/fit_fv.cpp
-Command register_hirsch(CLI::App& app);
-Command register_mastercurve(CLI::App& app);
-Command register_flownumber(CLI::App& app);
-Command register_compaction(CLI::App& app);
-Command register_witczak(CLI::App& app); // host/cli/witczak_command.cpp
+Command register_vma(Subcommand app);      // host/cli/vma.cpp
+Command register_classify(Subcommand app); // host/cli/classify.cpp
+Command register_fit_fv(Subcommand app);   // host/cli/fit_fv.cpp
+Command register_hirsch(Subcommand app);
+Command register_mastercurve(Subcommand app);
+Command register_flownumber(Subcommand app);
+Command register_compaction(Subcommand app);
+Command register_witczak(Subcommand app); // host/cli/witczak_command.cpp
 } // namespace mixdem::cli

@@ -92,8 +92,8 @@ int run(const CompactionOptions& o, const CliContext& ctx) {
 }
 } // namespace
 
-Command register_compaction(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_compaction(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "compaction",
       "Compactability from a gyratory densification curve: %Gmm at Nini and Ndes, compaction "
       "slope\n"
@@ -104,13 +104,13 @@ Command register_compaction(CLI::App& app) {
       "  mixdem compaction inputs/compaction/synthetic_sgc_heights.csv --final-gmm 96.5\n"
       "  mixdem compaction inputs/compaction/synthetic_sgc_heights.csv --final-gmm 96.5 --json");
   auto o = std::make_shared<CompactionOptions>();
-  sub->add_option("file", o->file, "Densification curve (CSV)")->required();
-  sub->add_option("--nini", o->n_initial, "Initial gyrations N_ini (default 8)");
-  sub->add_option("--ndes", o->n_design, "Design gyrations N_des (default 100)");
-  sub->add_option("--final-gmm", o->final_gmm, "%Gmm at the last gyration (for height tables)");
-  sub->add_option("--resolution", o->resolution,
-                  "Height resolution for the locking point (default '0.1 mm')");
-  sub->add_flag("--csv", o->csv, "CSV: the %Gmm curve");
+  sub.add_option("file", o->file, "Densification curve (CSV)").required();
+  sub.add_option("--nini", o->n_initial, "Initial gyrations N_ini (default 8)");
+  sub.add_option("--ndes", o->n_design, "Design gyrations N_des (default 100)");
+  sub.add_option("--final-gmm", o->final_gmm, "%Gmm at the last gyration (for height tables)");
+  sub.add_option("--resolution", o->resolution,
+                 "Height resolution for the locking point (default '0.1 mm')");
+  sub.add_flag("--csv", o->csv, "CSV: the %Gmm curve");
   return {sub, [o](const CliContext& ctx) { return run(*o, ctx); }};
 }
 

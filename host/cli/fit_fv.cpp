@@ -23,7 +23,7 @@ struct FitFvOptions {
   std::string type;
   double nmps_mm = 0.0;
   double max_porosity = mix::FvFitOptions{}.max_porosity;
-  CLI::Option* nmps = nullptr;
+  std::optional<Option> nmps;
 };
 
 std::vector<double> parse_tie(const std::string& text) {
@@ -44,11 +44,11 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 } // namespace
 
-Command register_fit_fv(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_fit_fv(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "fit-fv", "Back-calculate f_v per sieve from mix designs with measured VMA (least squares on "
                 "eq. 5.12, bounds -1 and p1/(1-p1))");
-  sub->footer(
+  sub.footer(
       "The database is CSV: a header 'mix,vma_percent,19,12.5,...' (sieves in mm) and one mix per "
       "row,\nall of one NMPS and gradation type. The table is written in the format `mixdem vma "
       "--fv-file` reads.\n\nExamples:\n"
@@ -56,17 +56,17 @@ Command register_fit_fv(CLI::App& app) {
       "table.toml\n"
       "  mixdem fit-fv --database mixes.csv --nmps 19 --type coarse -o coarse19.toml --json");
   auto opts = std::make_shared<FitFvOptions>();
-  sub->add_option("--database", opts->database, "CSV of mixes: mix,vma_percent,<sieves...>")
-      ->required();
-  sub->add_option("--tie", opts->ties,
-                  "Sieves sharing one f_v, e.g. 19,12.5,9.5 (Table 5-3); repeat for more groups");
-  sub->add_option("-o,--output", opts->output, "Write the fitted table here (.toml or .csv)");
-  sub->add_option("--name", opts->name, "Name stored in the table (default 'fitted')");
-  opts->nmps = sub->add_option("--nmps", opts->nmps_mm, "NMPS (mm) to record in the table");
-  sub->add_option("--type", opts->type, "Gradation type to record: coarse, medium or fine");
-  sub->add_option("--max-porosity", opts->max_porosity,
-                  "p1 of the upper bound p1/(1-p1), eq. (5.9) (default 0.4764, simple cubic "
-                  "packing, Table 5-7)");
+  sub.add_option("--database", opts->database, "CSV of mixes: mix,vma_percent,<sieves...>")
+      .required();
+  sub.add_option("--tie", opts->ties,
+                 "Sieves sharing one f_v, e.g. 19,12.5,9.5 (Table 5-3); repeat for more groups");
+  sub.add_option("-o,--output", opts->output, "Write the fitted table here (.toml or .csv)");
+  sub.add_option("--name", opts->name, "Name stored in the table (default 'fitted')");
+  opts->nmps = sub.add_option("--nmps", opts->nmps_mm, "NMPS (mm) to record in the table");
+  sub.add_option("--type", opts->type, "Gradation type to record: coarse, medium or fine");
+  sub.add_option("--max-porosity", opts->max_porosity,
+                 "p1 of the upper bound p1/(1-p1), eq. (5.9) (default 0.4764, simple cubic "
+                 "packing, Table 5-7)");
   return {
       sub, [opts](const CliContext& ctx) {
         mix::FvFitOptions o;
@@ -74,7 +74,7 @@ Command register_fit_fv(CLI::App& app) {
           o.ties.push_back(parse_tie(t));
         o.name = opts->name;
         o.max_porosity = opts->max_porosity;
-        if (opts->nmps->count()) o.nmps_mm = opts->nmps_mm;
+        if (opts->nmps->given()) o.nmps_mm = opts->nmps_mm;
         if (!opts->type.empty()) o.gradation_type = mix::parse_gradation_type(opts->type, "--type");
         if (!opts->output.empty() && !ends_with(opts->output, ".toml") &&
             !ends_with(opts->output, ".csv"))

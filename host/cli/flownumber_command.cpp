@@ -170,8 +170,8 @@ int run_data(const FlowOptions& o, const CliContext& ctx) {
 }
 } // namespace
 
-Command register_flownumber(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_flownumber(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "flownumber",
       "Flow number (Fn) by a regression model, the rutting traffic equation, or from raw\n"
       "repeated-load data (CSV: cycle, permanent_strain | permanent_strain_percent |\n"
@@ -191,30 +191,29 @@ Command register_flownumber(CLI::App& app) {
       "--vbeff 11.5 --air-voids 7\n"
       "  mixdem flownumber --data inputs/flownumber/synthetic_repeated_load.csv --json");
   auto o = std::make_shared<FlowOptions>();
-  sub->add_option("--model", o->model,
-                  "kaloush, washington, kvasnak, rodezno, christensen, traffic");
-  sub->add_option("--data", o->data_file, "Raw repeated-load record to fit (CSV)");
-  sub->add_option("--temperature", o->temperature, "Test temperature with unit, e.g. '55.5 C'");
-  sub->add_option("--gstar", o->gstar,
-                  "Binder |G*| (washington) or aged G*/sin delta (traffic), e.g. '2 kPa'");
-  sub->add_option("--mean-stress", o->mean_stress, "Mean normal stress p, e.g. '200 kPa'");
-  sub->add_option("--deviator-stress", o->deviator_stress, "Deviator stress q, e.g. '600 kPa'");
-  sub->add_option("--modulus", o->modulus,
-                  "|E*| at 10 Hz and the test temperature, e.g. '500 MPa'");
-  sub->add_option("--viscosity", o->viscosity, "Binder viscosity (see --viscosity-unit)");
-  sub->add_option("--viscosity-unit", o->viscosity_unit, "Pa.s (default), P, cP, MP (10^6 poise)");
+  sub.add_option("--model", o->model,
+                 "kaloush, washington, kvasnak, rodezno, christensen, traffic");
+  sub.add_option("--data", o->data_file, "Raw repeated-load record to fit (CSV)");
+  sub.add_option("--temperature", o->temperature, "Test temperature with unit, e.g. '55.5 C'");
+  sub.add_option("--gstar", o->gstar,
+                 "Binder |G*| (washington) or aged G*/sin delta (traffic), e.g. '2 kPa'");
+  sub.add_option("--mean-stress", o->mean_stress, "Mean normal stress p, e.g. '200 kPa'");
+  sub.add_option("--deviator-stress", o->deviator_stress, "Deviator stress q, e.g. '600 kPa'");
+  sub.add_option("--modulus", o->modulus, "|E*| at 10 Hz and the test temperature, e.g. '500 MPa'");
+  sub.add_option("--viscosity", o->viscosity, "Binder viscosity (see --viscosity-unit)");
+  sub.add_option("--viscosity-unit", o->viscosity_unit, "Pa.s (default), P, cP, MP (10^6 poise)");
   for (const char* name : {"vbeff", "air-voids", "in-place-air-voids", "vma", "gyrations", "gsb",
                            "passing-4.75", "passing-1.18", "passing-0.075", "retained-4.75",
                            "retained-19", "specific-surface", "speed", "project-factor"}) {
     const std::string key = name;
-    sub->add_option_function<double>(
+    sub.add_option_function(
         "--" + key, [o, key](const double& v) { o->numbers[key] = v; },
         key == "specific-surface" ? "m^2/kg"
         : key == "speed"          ? "km/h"
                                   : "%, count or ratio as named");
   }
-  sub->add_flag("--polymer", o->polymer, "Polymer-modified binder (traffic: M = 7.13)");
-  sub->add_flag("--csv", o->csv, "With --data: measured and fitted strain per cycle");
+  sub.add_flag("--polymer", o->polymer, "Polymer-modified binder (traffic: M = 7.13)");
+  sub.add_flag("--csv", o->csv, "With --data: measured and fitted strain per cycle");
   return {sub, [o](const CliContext& ctx) {
             if (o->data_file.empty() == o->model.empty())
               throw InputError("flownumber", "give exactly one of --model NAME or --data FILE");

@@ -11,14 +11,14 @@ namespace mixdem::cli {
 struct GradationOptions {
   std::string passing;
   double nmps_mm = 0.0;
-  CLI::Option* nmps = nullptr;
+  std::optional<Option> nmps;
 
   mix::Gradation gradation() const { return mix::parse_passing_list(passing, "--passing"); }
   std::optional<double> nmps_override() const {
-    return nmps->count() ? std::optional<double>(nmps_mm) : std::nullopt;
+    return nmps->given() ? std::optional<double>(nmps_mm) : std::nullopt;
   }
 };
 
-void add_gradation_options(CLI::App* sub, GradationOptions& o);
+void add_gradation_options(Subcommand sub, GradationOptions& o);
 
 } // namespace mixdem::cli

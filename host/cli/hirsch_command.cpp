@@ -184,8 +184,8 @@ int fit(const HirschOptions& o, const CliContext& ctx) {
 }
 } // namespace
 
-Command register_hirsch(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_hirsch(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "hirsch",
       "Mixture |E*| by the Hirsch model (seed eqs. 2.17/2.18) or one of its recalibrations, and\n"
       "the local recalibration of its constants to measured |E*|.\n"
@@ -199,28 +199,27 @@ Command register_hirsch(CLI::App& app) {
       "  mixdem hirsch --fit inputs/hirsch/synthetic_measured.csv --save local.toml\n"
       "  mixdem hirsch --vma 17 --vfa 76 --gstar 2 --preset-file local.toml");
   auto o = std::make_shared<HirschOptions>();
-  sub->add_option("--vma", o->vma, "Voids in the mineral aggregate of the E* specimen, %");
-  sub->add_option("--vfa", o->vfa, "Voids filled with asphalt, %");
-  sub->add_option("--gstar", o->gstar,
-                  "Binder (or mastic) |G*| at the test temperature and frequency");
-  sub->add_option("--gstar-unit", o->gstar_unit, "Unit of --gstar: MPa (default), kPa, Pa, psi");
-  sub->add_option("--preset", o->preset, "Named constants (default original)");
-  sub->add_option("--preset-file", o->preset_file, "Constants from a TOML file saved by --save");
-  sub->add_option("--e-agg", o->e_agg, "Override E_agg, with its unit, e.g. '4.2e6 psi'");
-  sub->add_option("--binder-factor", o->binder_factor, "Override the binder factor k (3 in 2.17)");
-  sub->add_option("--p0", o->p0, "Override P0 of the contact factor");
-  sub->add_option("--p1", o->p1, "Override P1");
-  sub->add_option("--p2", o->p2, "Override P2");
-  sub->add_option(
-      "--fit", o->fit_file,
-      "Recalibrate on a CSV with vma_percent, vfa_percent, gstar_<unit>, e_star_<unit>");
-  sub->add_option(
+  sub.add_option("--vma", o->vma, "Voids in the mineral aggregate of the E* specimen, %");
+  sub.add_option("--vfa", o->vfa, "Voids filled with asphalt, %");
+  sub.add_option("--gstar", o->gstar,
+                 "Binder (or mastic) |G*| at the test temperature and frequency");
+  sub.add_option("--gstar-unit", o->gstar_unit, "Unit of --gstar: MPa (default), kPa, Pa, psi");
+  sub.add_option("--preset", o->preset, "Named constants (default original)");
+  sub.add_option("--preset-file", o->preset_file, "Constants from a TOML file saved by --save");
+  sub.add_option("--e-agg", o->e_agg, "Override E_agg, with its unit, e.g. '4.2e6 psi'");
+  sub.add_option("--binder-factor", o->binder_factor, "Override the binder factor k (3 in 2.17)");
+  sub.add_option("--p0", o->p0, "Override P0 of the contact factor");
+  sub.add_option("--p1", o->p1, "Override P1");
+  sub.add_option("--p2", o->p2, "Override P2");
+  sub.add_option("--fit", o->fit_file,
+                 "Recalibrate on a CSV with vma_percent, vfa_percent, gstar_<unit>, e_star_<unit>");
+  sub.add_option(
          "--hold", o->hold,
          "Constants kept at the start values in --fit, comma-separated from e_agg, k, p0, p1, "
          "p2, or none (default k: see mixdesign/modulus_calibration.hpp)")
-      ->delimiter(',');
-  sub->add_option("--save", o->save_file, "Write the fitted constants as a TOML preset file");
-  sub->add_flag("--csv", o->csv, "CSV output (with --fit: measured and predicted per row)");
+      .delimiter(',');
+  sub.add_option("--save", o->save_file, "Write the fitted constants as a TOML preset file");
+  sub.add_flag("--csv", o->csv, "CSV output (with --fit: measured and predicted per row)");
   return {sub, [o](const CliContext& ctx) {
             return o->fit_file.empty() ? evaluate(*o, ctx) : fit(*o, ctx);
           }};

@@ -293,8 +293,8 @@ int run(const MastercurveOptions& o, const CliContext& ctx) {
 }
 } // namespace
 
-Command register_mastercurve(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_mastercurve(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "mastercurve",
       "Binder |G*|/phase-angle and mixture |E*| master curves on the AMPT grid (4.4, 21.1, 37.8,\n"
       "54.4 C x 25, 10, 5, 1, 0.5, 0.1 Hz).\n"
@@ -312,26 +312,26 @@ Command register_mastercurve(CLI::App& app) {
       "  mixdem mastercurve --pg-grade 'PG 64-28' --vma 18.4 --vfa 78.3 --preset field-virgin\n"
       "  mixdem mastercurve --pg-grade 'PG 64-28' --at 64C:1.59Hz --csv");
   auto o = std::make_shared<MastercurveOptions>();
-  sub->add_option("--dsr", o->dsr_file, "Binder or mastic DSR table to fit (CSV)");
-  sub->add_option("--pg-grade", o->pg_grade, "MEPDG A-VTS default for a PG grade, e.g. 'PG 64-28'");
-  sub->add_option("--a", o->a, "A of log log eta(cP) = A + VTS log T(R)");
-  sub->add_option("--vts", o->vts, "VTS of the A-VTS relation");
-  sub->add_option("--estar", o->estar_file, "Measured mixture |E*| table to fit (CSV)");
-  sub->add_option("--shift", o->shift,
-                  "Shift model: wlf, arrhenius, polynomial; for the binder fit when --dsr is given "
-                  "(default wlf; the mixture sigmoid then uses polynomial), else for the mixture "
-                  "(default polynomial)");
-  sub->add_option("--reference-temperature", o->reference_temperature,
-                  "e.g. '21.1 C' (default: 21.1 C "
-                  "for mixtures, the median test temperature for binders)");
-  sub->add_flag("--ca", o->christensen_anderson, "Christensen-Anderson: hold w = 1");
-  sub->add_option("--vma", o->vma, "VMA of the E* specimen, %, for Hirsch predictions");
-  sub->add_option("--vfa", o->vfa, "VFA, %, for Hirsch predictions");
-  sub->add_option("--preset", o->preset, "Hirsch preset for predictions (default field-virgin)");
-  sub->add_option("--preset-file", o->preset_file, "Hirsch constants from a TOML preset file");
-  sub->add_option("--at", o->at,
-                  "Also evaluate at TEMPERATURE:FREQUENCY, e.g. 64C:1.59Hz (repeatable)");
-  sub->add_flag("--csv", o->csv, "CSV: the AMPT grid (and --at points) with every curve's value");
+  sub.add_option("--dsr", o->dsr_file, "Binder or mastic DSR table to fit (CSV)");
+  sub.add_option("--pg-grade", o->pg_grade, "MEPDG A-VTS default for a PG grade, e.g. 'PG 64-28'");
+  sub.add_option("--a", o->a, "A of log log eta(cP) = A + VTS log T(R)");
+  sub.add_option("--vts", o->vts, "VTS of the A-VTS relation");
+  sub.add_option("--estar", o->estar_file, "Measured mixture |E*| table to fit (CSV)");
+  sub.add_option("--shift", o->shift,
+                 "Shift model: wlf, arrhenius, polynomial; for the binder fit when --dsr is given "
+                 "(default wlf; the mixture sigmoid then uses polynomial), else for the mixture "
+                 "(default polynomial)");
+  sub.add_option("--reference-temperature", o->reference_temperature,
+                 "e.g. '21.1 C' (default: 21.1 C "
+                 "for mixtures, the median test temperature for binders)");
+  sub.add_flag("--ca", o->christensen_anderson, "Christensen-Anderson: hold w = 1");
+  sub.add_option("--vma", o->vma, "VMA of the E* specimen, %, for Hirsch predictions");
+  sub.add_option("--vfa", o->vfa, "VFA, %, for Hirsch predictions");
+  sub.add_option("--preset", o->preset, "Hirsch preset for predictions (default field-virgin)");
+  sub.add_option("--preset-file", o->preset_file, "Hirsch constants from a TOML preset file");
+  sub.add_option("--at", o->at,
+                 "Also evaluate at TEMPERATURE:FREQUENCY, e.g. 64C:1.59Hz (repeatable)");
+  sub.add_flag("--csv", o->csv, "CSV: the AMPT grid (and --at points) with every curve's value");
   return {sub, [o](const CliContext& ctx) { return run(*o, ctx); }};
 }
 

@@ -1,5 +1,7 @@
 #include "host/cli/command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "host/cli/version.hpp"
 #include "math/error.hpp"
 
@@ -17,11 +19,11 @@ int run_cli(int argc, const char* const* argv) {
   app.add_flag("--json", ctx.json, "Print results as one JSON object (all subcommands)");
   app.set_version_flag("--version", version_banner(),
                        "Print version, Kokkos backend and build type");
-  const std::vector<Command> commands = register_commands(app);
+  const std::vector<Command> commands = register_commands(Subcommand(&app));
   try {
     app.parse(argc, argv);
     for (const Command& c : commands)
-      if (c.app->parsed()) return c.run(ctx);
+      if (c.app.parsed()) return c.run(ctx);
     std::fputs(app.help().c_str(), stdout);
     return 0;
   } catch (const CLI::Success& e) {

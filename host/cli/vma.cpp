@@ -18,7 +18,7 @@ struct VmaOptions {
   GradationOptions input;
   std::string fv = "auto";
   std::string fv_file;
-  CLI::Option* fv_option = nullptr;
+  std::optional<Option> fv_option;
 };
 
 // --fv-file, --fv NAME, or nothing for auto (the table for the Pdc type).
@@ -29,10 +29,10 @@ std::optional<mix::FvTable> chosen_table(const VmaOptions& o) {
 }
 } // namespace
 
-Command register_vma(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_vma(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "vma", "Predict VMA from a gradation by the f_v packing method (seed eq. 5.12 / 8.6)");
-  sub->footer(
+  sub.footer(
       "The f_v listed for sieve d applies to the material passing d and retained on the next "
       "smaller\nsieve; the pan uses f_v(0.075). Built-in tables (seed Table 8-2, NMPS 12.5 mm): "
       "coarse-regression,\ncoarse-dem, medium-dem, fine-dem; auto picks by the Pdc type "
@@ -44,12 +44,11 @@ Command register_vma(CLI::App& app) {
       "  mixdem vma --passing ... --fv-file inputs/fv_tables/coarse-regression.csv");
   auto opts = std::make_shared<VmaOptions>();
   add_gradation_options(sub, opts->input);
-  opts->fv_option =
-      sub->add_option("--fv", opts->fv,
-                      "Built-in f_v table: coarse-regression, coarse-dem, medium-dem, "
-                      "fine-dem, or auto (by Pdc type; default)");
-  sub->add_option("--fv-file", opts->fv_file, "User f_v table (.toml or .csv, as fit-fv writes)")
-      ->excludes(opts->fv_option);
+  opts->fv_option = sub.add_option("--fv", opts->fv,
+                                   "Built-in f_v table: coarse-regression, coarse-dem, medium-dem, "
+                                   "fine-dem, or auto (by Pdc type; default)");
+  sub.add_option("--fv-file", opts->fv_file, "User f_v table (.toml or .csv, as fit-fv writes)")
+      .excludes(*opts->fv_option);
   return {sub, [opts](const CliContext& ctx) {
             const mix::VmaEstimate e = mix::estimate_vma(
                 opts->input.gradation(), chosen_table(*opts), opts->input.nmps_override(),

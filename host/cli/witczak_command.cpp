@@ -131,8 +131,8 @@ int run(const WitczakOptions& o, const CliContext& ctx) {
 }
 } // namespace
 
-Command register_witczak(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_witczak(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "witczak",
       "Mixture |E*| by the Witczak 1999 (seed eq. 2.15, psi form) or Bari-Witczak 2006 (eq. 2.16)\n"
       "regressions. Binder: measured (--viscosity for 1999; --gstar/--delta for 2006) or the\n"
@@ -145,19 +145,19 @@ Command register_witczak(CLI::App& app) {
       "--frequency 10Hz");
   auto o = std::make_shared<WitczakOptions>();
   add_gradation_options(sub, o->gradation);
-  sub->add_option("--model", o->model, "1999 or 2006 (default 2006)");
-  sub->add_option("--va", o->va, "Air voids, % by volume of the mix");
-  sub->add_option("--vbeff", o->vbeff, "Effective binder content, % by volume of the mix");
-  sub->add_option("--temperature", o->temperature, "Test temperature with unit, e.g. 21.1C, 70F");
-  sub->add_option("--frequency", o->frequency, "Loading frequency with unit, e.g. 10Hz");
-  sub->add_option("--viscosity", o->viscosity_pa_s,
-                  "Binder viscosity at the test temperature, Pa s");
-  sub->add_option("--gstar", o->gstar, "Binder |G*| at the test temperature and frequency");
-  sub->add_option("--gstar-unit", o->gstar_unit, "Unit of --gstar: kPa (default), Pa, MPa, psi");
-  sub->add_option("--delta", o->delta, "Binder phase angle, degrees");
-  sub->add_option("--pg-grade", o->pg_grade, "MEPDG level-3 A-VTS defaults, e.g. 'PG 64-28'");
-  sub->add_option("--a", o->a, "A of the A-VTS relation (with --vts)");
-  sub->add_option("--vts", o->vts, "VTS of the A-VTS relation (with --a)");
+  sub.add_option("--model", o->model, "1999 or 2006 (default 2006)");
+  sub.add_option("--va", o->va, "Air voids, % by volume of the mix");
+  sub.add_option("--vbeff", o->vbeff, "Effective binder content, % by volume of the mix");
+  sub.add_option("--temperature", o->temperature, "Test temperature with unit, e.g. 21.1C, 70F");
+  sub.add_option("--frequency", o->frequency, "Loading frequency with unit, e.g. 10Hz");
+  sub.add_option("--viscosity", o->viscosity_pa_s,
+                 "Binder viscosity at the test temperature, Pa s");
+  sub.add_option("--gstar", o->gstar, "Binder |G*| at the test temperature and frequency");
+  sub.add_option("--gstar-unit", o->gstar_unit, "Unit of --gstar: kPa (default), Pa, MPa, psi");
+  sub.add_option("--delta", o->delta, "Binder phase angle, degrees");
+  sub.add_option("--pg-grade", o->pg_grade, "MEPDG level-3 A-VTS defaults, e.g. 'PG 64-28'");
+  sub.add_option("--a", o->a, "A of the A-VTS relation (with --vts)");
+  sub.add_option("--vts", o->vts, "VTS of the A-VTS relation (with --a)");
   return {sub, [o](const CliContext& ctx) { return run(*o, ctx); }};
 }
 

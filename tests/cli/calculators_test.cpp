@@ -3,6 +3,8 @@
 #include "math/units.hpp"
 #include "mixdesign/binder_viscosity.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -14,6 +16,7 @@
 
 namespace {
 
+using mixdem::test::parse_json;
 using mixdem::test::run_mixdem;
 using mixdem::test::RunResult;
 
@@ -23,7 +26,7 @@ std::string in(const std::string& relative) {
 
 nlohmann::json json_of(const RunResult& r) {
   EXPECT_EQ(r.status, 0) << r.err;
-  return nlohmann::json::parse(r.out);
+  return parse_json(r.out);
 }
 
 // A failure: exit 2, one line on stderr, nothing on stdout.

@@ -4,6 +4,8 @@
 #include "host/shape/synthetic.hpp"
 #include "host/shape/template_file.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,7 @@
 
 namespace fs = std::filesystem;
 using namespace mixdem::shape;
+using mixdem::test::parse_json;
 
 namespace {
 
@@ -67,7 +70,7 @@ TEST(ClumpCli, MakeWritesTemplateAndJsonContract) {
   const CliRun r = run_mixdem("clump make --views " + views + " --spheres 14 --size 9.5mm -o " +
                               out + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   ASSERT_TRUE(j.at("angularity_index").is_number());
   ASSERT_TRUE(j.at("volume_error").is_number());
   ASSERT_TRUE(j.at("spheres").is_number_integer());
@@ -152,7 +155,7 @@ TEST(ClumpLibrary, RegenerationIsDeterministicSlow) {
     fs::remove_all(d);
     const CliRun r = run_mixdem("clump library --seed 3 --per-group 1 -o " + d + " --json");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(r.out).at("templates").size(), 5u);
+    EXPECT_EQ(parse_json(r.out).at("templates").size(), 5u);
   }
   EXPECT_EQ(slurp(a + "/library.toml"), slurp(b + "/library.toml"));
   for (const auto& e : fs::directory_iterator(a)) {
@@ -175,7 +178,7 @@ TEST(ClumpCli, PopulateWritesPosesAndPebblesAndRejectsBadProportions) {
   deck("\"450-525\" = 0.5\n\">675\" = 0.5\n");
   CliRun r = run_mixdem("clump populate " + dir + "/pop.toml -o " + dir + "/bed --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   EXPECT_EQ(j.at("clumps").get<int>(), 20);
   EXPECT_EQ(j.at("groups").at(">675").get<int>(), 10);
   const std::string pebbles = slurp(dir + "/bed_pebbles.csv");

@@ -2,11 +2,14 @@
 #if defined(MIXDEM_WITH_DEM)
 #include "tests/support/run_mixdem.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 
+using mixdem::test::parse_json;
 using mixdem::test::TempDir;
 
 namespace {
@@ -24,7 +27,7 @@ TEST(DemMeasureCli, PorosityOfEachSphereAsJson) {
   const auto r = run_mixdem("measure --particles " + csv +
                             " --sphere 0,0,0,0.02 --sphere 0.01,0,0,0.01 --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = parse_json(r.out);
   ASSERT_EQ(j["porosity"].size(), 2u);
   EXPECT_NEAR(j["porosity"][0].get<double>(), 1.0 - 1.0 / 8.0, 1e-12);
   EXPECT_NEAR(j["porosity"][1].get<double>(), 1.0 - 5.0 / 12.0 / (4.0 / 3.0), 1e-12);

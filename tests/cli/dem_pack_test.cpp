@@ -3,12 +3,15 @@
 #if defined(MIXDEM_WITH_DEM)
 #include "tests/support/run_mixdem.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <regex>
 
+using mixdem::test::parse_json;
+using mixdem::test::regex_replaced;
 using mixdem::test::slurp;
 using mixdem::test::TempDir;
 
@@ -26,7 +29,7 @@ std::string tiny_deck() {
 }
 
 std::string replaced(std::string text, const std::string& pattern, const std::string& with) {
-  const std::string out = std::regex_replace(text, std::regex(pattern), with);
+  const std::string out = regex_replaced(text, pattern, with);
   EXPECT_NE(out, text) << pattern;
   return out;
 }
@@ -39,7 +42,7 @@ TEST(DemPackCli, FixedCycleRunReportsThroughputKeys) {
       dir.write("d.toml", replaced(tiny_deck(), "max_cycles = 200000", "max_cycles = 300"));
   const auto r = run_mixdem("pack " + deck + " --output " + dir.path() + "/out --quiet --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = parse_json(r.out);
   EXPECT_EQ(j["cycles"], 300);
   EXPECT_EQ(j["balls"], 150);
   EXPECT_GT(j["particle_steps_per_s"].get<double>(), 0.0);

@@ -3,6 +3,8 @@
 // file written).
 #include "tests/support/run_mixdem.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using mixdem::test::parse_json;
 using mixdem::test::RunResult;
 using mixdem::test::slurp;
 
@@ -49,7 +52,7 @@ fs::path edited_deck(const std::string& name, const std::string& from, const std
 TEST(DesignCli, AppendixDeckJsonTopLevelContract) {
   const RunResult r = run("design " + deck_path + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   // Final design of appendix C: VMA 15.9 % (Table C-6), Pbe 4.53 % (eq. 7), Pb 5.48 % (eq. 8).
   EXPECT_NEAR(j["vma_percent"].get<double>(), 15.892, 0.001);
   EXPECT_EQ(std::round(j["pbe_percent"].get<double>() * 100) / 100, 4.53);
@@ -77,7 +80,7 @@ TEST(DesignCli, OutputFileHoldsTheSameReport) {
   fs::remove(out);
   const RunResult r = run("design " + deck_path + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(read_file(out));
+  const nlohmann::json j = parse_json(read_file(out));
   EXPECT_NEAR(j["vma_percent"].get<double>(), 15.892, 0.001);
   EXPECT_EQ(j["input_deck"].get<std::string>(), read_file(deck_path));
 }
@@ -126,7 +129,7 @@ TEST(DesignCli, BadDecksExit2NamingTheFieldAndWriteNothing) {
 TEST(OptimizeCli, InfeasibleAppendixDeckReportsBindingConstraints) {
   const RunResult r = run("optimize " + deck_path + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   EXPECT_FALSE(j["feasible"].get<bool>());
   const nlohmann::json& b = j["binding_constraints"];
   EXPECT_NE(std::find(b.begin(), b.end(), "dust_to_binder"), b.end()) << b;
@@ -141,7 +144,7 @@ TEST(OptimizeCli, RelaxedDustGivesAFeasibleBlendAtTheTarget) {
   const RunResult r = run("optimize " + deck.string() + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Feasible blend found"), std::string::npos) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(read_file(out));
+  const nlohmann::json j = parse_json(read_file(out));
   EXPECT_TRUE(j["feasible"].get<bool>());
   EXPECT_NEAR(j["vma_percent"].get<double>(), 15.0, 1e-3);
   double sum = 0.0;

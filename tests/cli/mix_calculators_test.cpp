@@ -1,5 +1,7 @@
 #include "tests/support/run_mixdem.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+using mixdem::test::parse_json;
 using mixdem::test::run_mixdem;
 using mixdem::test::source_path;
 using mixdem::test::TempDir;
@@ -21,7 +24,7 @@ const std::string final_blend =
 TEST(CliVma, JsonContractOnTheAppendixBlends) {
   const auto r = run_mixdem("vma --passing " + trial + " --fv coarse-regression --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   ASSERT_TRUE(j["vma_percent"].is_number());
   EXPECT_NEAR(j["vma_percent"].get<double>(), 100 * 20.2566 / 120.2566, 1e-9); // Table C-4, 16.84
   EXPECT_NEAR(j["pdc"].get<double>(), -16.546, 1e-3);
@@ -33,7 +36,7 @@ TEST(CliVma, JsonContractOnTheAppendixBlends) {
   // Table C-6 with --json given before the subcommand and the table chosen by type.
   const auto f = run_mixdem("--json vma --passing " + final_blend + " --fv auto");
   ASSERT_EQ(f.status, 0) << f.out;
-  const nlohmann::json k = nlohmann::json::parse(f.out);
+  const nlohmann::json k = parse_json(f.out);
   EXPECT_NEAR(k["vma_percent"].get<double>(), 15.9, 0.05);
   EXPECT_EQ(k["fv_table"], "coarse-regression");
 }
@@ -42,14 +45,14 @@ TEST(CliVma, TablesByNameAndFile) {
   for (const char* name : {"coarse-dem", "medium-dem", "fine-dem"}) {
     const auto r = run_mixdem("vma --passing " + trial + " --fv " + name + " --json");
     ASSERT_EQ(r.status, 0) << name;
-    EXPECT_EQ(nlohmann::json::parse(r.out)["fv_table"], name);
+    EXPECT_EQ(parse_json(r.out)["fv_table"], name);
   }
   for (const char* file :
        {"inputs/fv_tables/coarse-regression.csv", "inputs/fv_tables/coarse-regression.toml"}) {
     const auto r =
         run_mixdem("vma --passing " + trial + " --fv-file " + source_path(file) + " --json");
     ASSERT_EQ(r.status, 0) << r.out;
-    EXPECT_NEAR(nlohmann::json::parse(r.out)["vma_percent"].get<double>(), 16.845, 1e-3) << file;
+    EXPECT_NEAR(parse_json(r.out)["vma_percent"].get<double>(), 16.845, 1e-3) << file;
   }
 }
 
@@ -64,7 +67,7 @@ TEST(CliVma, UserTableForAnotherNmps) {
                             "0.6=14,0.3=10,0.15=7,0.075=5 --fv-file '" +
                             file + "' --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   EXPECT_NEAR(j["vma_percent"].get<double>(), 100 * 0.4 / 1.4, 1e-12);
   EXPECT_TRUE(j["pdc_extension"].get<bool>());
   EXPECT_DOUBLE_EQ(j["nmps_mm"].get<double>(), 19.0);
@@ -110,7 +113,7 @@ TEST(CliVma, BadInputExitsTwoWithOneLineAndNoStdout) {
 TEST(CliClassify, ReportsTypeBaileyPowerLawAndControlPoints) {
   const auto r = run_mixdem("classify --passing " + trial + " --restricted-zone --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   EXPECT_NEAR(j["pdc"].get<double>(), -16.546, 1e-3);
   EXPECT_EQ(j["gradation_type"], "coarse");
   EXPECT_DOUBLE_EQ(j["nmps_mm"].get<double>(), 12.5);
@@ -123,7 +126,7 @@ TEST(CliClassify, ReportsTypeBaileyPowerLawAndControlPoints) {
   const auto p =
       run_mixdem("classify --passing 19=100,12.5=96,9.5=85,4.75=45,2.36=29,1.18=19 --json");
   ASSERT_EQ(p.status, 0) << p.out;
-  const nlohmann::json k = nlohmann::json::parse(p.out);
+  const nlohmann::json k = parse_json(p.out);
   EXPECT_EQ(k["bailey"]["unavailable"],
             "--passing: missing the 0.6 mm sieve, needed by the Bailey ratios (2.4)-(2.6)");
   const auto text = run_mixdem("classify --passing " + trial + " --nmps 12.5");
@@ -138,7 +141,7 @@ TEST(CliFitFv, RecoversTheGeneratingTableAndWritesIt) {
       run_mixdem("fit-fv --database " + source_path("inputs/fv_fit/synthetic_coarse_mixes.csv") +
                  " --tie 19,12.5,9.5 --nmps 12.5 --type coarse -o '" + out + "' --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   EXPECT_GT(j["r2"].get<double>(), 0.999999);
   EXPECT_LT(j["rmse"].get<double>(), 1e-3);
   EXPECT_EQ(j["groups"].size(), 8u);
@@ -147,7 +150,7 @@ TEST(CliFitFv, RecoversTheGeneratingTableAndWritesIt) {
   // The written table feeds `mixdem vma --fv-file` and gives the Table C-4 VMA again.
   const auto v = run_mixdem("vma --passing " + trial + " --fv-file '" + out + "' --json");
   ASSERT_EQ(v.status, 0) << v.out;
-  EXPECT_NEAR(nlohmann::json::parse(v.out)["vma_percent"].get<double>(), 16.845, 2e-3);
+  EXPECT_NEAR(parse_json(v.out)["vma_percent"].get<double>(), 16.845, 2e-3);
 }
 
 TEST(CliFitFv, BadDatabasesExitTwoAndWriteNothing) {

@@ -3,11 +3,14 @@
 #include "mixdesign/witczak.hpp"
 #include "tests/support/run_mixdem.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 
+using mixdem::test::parse_json;
 using mixdem::test::run_mixdem;
 
 namespace {
@@ -22,7 +25,7 @@ TEST(CliWitczak, Model1999MatchesHandCalculation) {
   const auto r = run_mixdem("witczak --model 1999 --passing " + final_blend +
                             " --va 7 --vbeff 11 --viscosity 1e5 --frequency 10Hz --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   const double base = 3.750063 + 0.02932 * 6.3 - 0.001767 * 6.3 * 6.3 - 0.002841 * 47.0 -
                       0.058097 * 7.0 - 0.802208 * 11.0 / 18.0;
   const double top = 3.871977 - 0.0021 * 47.0 + 0.003958 * 19.0 - 0.000017 * 19.0 * 19.0;
@@ -39,7 +42,7 @@ TEST(CliWitczak, Model2006LevelThreeRouteEqualsLibraryChain) {
                             " --va 7 --vbeff 11 --pg-grade 'PG 64-28' --temperature 70F "
                             "--frequency 10Hz --json");
   ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json j = parse_json(r.out);
   using namespace mixdem::mix;
   const BinderModulus b = binder_modulus_at_loading(
       mepdg_a_vts("PG 64-28"), mixdem::math::units::c_to_k(mixdem::math::units::f_to_c(70.0)),
@@ -54,7 +57,7 @@ TEST(CliWitczak, Model2006LevelThreeRouteEqualsLibraryChain) {
                             std::to_string(b.modulus_pa / 1e3) + " --delta " +
                             std::to_string(b.phase_angle_deg) + " --json");
   ASSERT_EQ(g.status, 0) << g.err;
-  EXPECT_NEAR(nlohmann::json::parse(g.out)["e_star_pa"].get<double>() / e, 1.0, 1e-5);
+  EXPECT_NEAR(parse_json(g.out)["e_star_pa"].get<double>() / e, 1.0, 1e-5);
 }
 
 TEST(CliWitczak, BadInputExitsTwoNamingTheField) {

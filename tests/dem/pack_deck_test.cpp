@@ -1,14 +1,16 @@
 #include "host/dem/pack_deck.hpp"
 #include "tests/mixdesign/input_error_message.hpp"
 
+#include "tests/support/text_edit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 using namespace mixdem::dem;
+using mixdem::test::regex_replaced;
 using mixdem::testing::input_error_message;
 
 namespace {
@@ -68,10 +70,9 @@ TEST(PackDeck, SolidVolumeIsSharedByTheGradation) {
   const std::string text =
       tiny_with("sieves = [9.5, 4.75]\nsieves_unit = \"mm\"\npassing = [100, 0]",
                 "sieves = [9.5, 4.75, 2.36]\nsieves_unit = \"mm\"\npassing = [100, 60, 0]");
-  const std::string t2 = std::regex_replace(text, std::regex("smallest_sieve = \"4.75 mm\""),
-                                            "smallest_sieve = \"2.36 mm\"");
-  const std::string t3 =
-      std::regex_replace(t2, std::regex("counts = \\[150\\]"), "solid_volume = \"20000 mm3\"");
+  const std::string t2 =
+      regex_replaced(text, "smallest_sieve = \"4.75 mm\"", "smallest_sieve = \"2.36 mm\"");
+  const std::string t3 = regex_replaced(t2, "counts = \\[150\\]", "solid_volume = \"20000 mm3\"");
   const PackDeck d = parse_pack_deck(t3, "v.toml");
   ASSERT_EQ(d.particles.fractions.size(), 2u);
   EXPECT_NEAR(*d.particles.fractions[0].solid_volume, 0.4 * 20000e-9, 1e-18);
@@ -120,12 +121,10 @@ TEST(PackDeck, ImpossibleGenerationAndParticlesOutsideTheBox) {
   std::ofstream(dir / "zero.csv") << "x,y,z,d\n0.03,0.03,0.02,0\n";
   // Settled on the floor: pressed into it by 0.2 % of its radius, which a bed file may hold.
   std::ofstream(dir / "settled.csv") << "x,y,z,d\n0.03,0.03,0.00499,0.01\n";
-  const std::string with_file =
-      std::regex_replace(read(deck_path("packing_tiny.toml")),
-                         std::regex("sieves = [^]*?seed = 7\n"), "file = \"FILE\"\n");
+  const std::string with_file = regex_replaced(read(deck_path("packing_tiny.toml")),
+                                               "sieves = [^]*?seed = 7\n", "file = \"FILE\"\n");
   const auto deck_for = [&](const std::string& csv) {
-    return parse_pack_deck(std::regex_replace(with_file, std::regex("FILE"), csv),
-                           (dir / "d.toml").string());
+    return parse_pack_deck(regex_replaced(with_file, "FILE", csv), (dir / "d.toml").string());
   };
   const std::string outside =
       input_error_message([&] { make_pack_particles(deck_for("outside.csv")); });
@@ -142,9 +141,8 @@ TEST(PackDeck, ImpossibleGenerationAndParticlesOutsideTheBox) {
             }).find("missing.csv: cannot open particle file"),
             std::string::npos);
   EXPECT_NE(input_error_message([&] {
-              parse_pack_deck(
-                  std::regex_replace(with_file, std::regex("FILE\"\n"), "x.csv\"\ncounts = [3]\n"),
-                  "d.toml");
+              parse_pack_deck(regex_replaced(with_file, "FILE\"\n", "x.csv\"\ncounts = [3]\n"),
+                              "d.toml");
             }).find("particles.counts: not used with particles.file"),
             std::string::npos);
   std::filesystem::remove_all(dir);

@@ -58,18 +58,18 @@ std::vector<dem::MeasurementSphere> random_spheres(const dem::ParticleSet& p,
 
 } // namespace
 
-Command register_measure(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_measure(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "measure", "Porosity of a particle file in measurement spheres (exact ball-sphere "
                  "intersection volumes, as PFC's measure).\nExample: mixdem measure --particles "
                  "bed.csv --sphere 0.15,0.15,0.1,0.05 --json");
   auto opts = std::make_shared<MeasureOptions>();
-  sub->add_option("--particles", opts->particles, "Particle CSV: x,y,z,d in metres")->required();
-  sub->add_option("--sphere", opts->spheres, "Measurement sphere x,y,z,r in metres (repeatable)");
-  sub->add_option("--random", opts->random_count,
-                  "Also measure N spheres at random positions inside the particles' extent");
-  sub->add_option("--radius", opts->random_radius, "Radius of the random spheres, m");
-  sub->add_option("--seed", opts->seed, "Seed for the random positions");
+  sub.add_option("--particles", opts->particles, "Particle CSV: x,y,z,d in metres").required();
+  sub.add_option("--sphere", opts->spheres, "Measurement sphere x,y,z,r in metres (repeatable)");
+  sub.add_option("--random", opts->random_count,
+                 "Also measure N spheres at random positions inside the particles' extent");
+  sub.add_option("--radius", opts->random_radius, "Radius of the random spheres, m");
+  sub.add_option("--seed", opts->seed, "Seed for the random positions");
   return {sub, [opts](const CliContext& ctx) {
             std::vector<dem::MeasurementSphere> spheres;
             for (const std::string& s : opts->spheres)

@@ -18,17 +18,17 @@ struct PackOptions {
 };
 } // namespace
 
-Command register_pack(CLI::App& app) {
-  auto* sub = app.add_subcommand(
+Command register_pack(Subcommand app) {
+  Subcommand sub = app.add_subcommand(
       "pack", "Drop a deck's particles under gravity into its box and compact them to "
               "equilibrium; write snapshots (HDF5 + XDMF), a checkpoint, particles.csv and "
               "results.json.\nExample: mixdem pack inputs/dem/packing_model1.toml");
   auto opts = std::make_shared<PackOptions>();
-  sub->add_option("deck", opts->deck, "Packing deck (TOML)")->required();
-  sub->add_option("--output", opts->output, "Output folder (default: the deck's [output])");
-  sub->add_option("--restart", opts->restart,
-                  "Continue from a checkpoint written by an earlier run of this deck");
-  sub->add_flag("--quiet", opts->quiet, "No progress line on stderr");
+  sub.add_option("deck", opts->deck, "Packing deck (TOML)").required();
+  sub.add_option("--output", opts->output, "Output folder (default: the deck's [output])");
+  sub.add_option("--restart", opts->restart,
+                 "Continue from a checkpoint written by an earlier run of this deck");
+  sub.add_flag("--quiet", opts->quiet, "No progress line on stderr");
   return {sub, [opts](const CliContext& ctx) {
             const dem::PackDeck deck = dem::load_pack_deck(opts->deck);
             dem::ensure_kokkos_initialized();
