@@ -2,7 +2,10 @@
 // Law of motion (seed 4.2): central differences, velocities at half steps, for translation and
 // rotation of spheres, with PFC local non-viscous damping F_d = -alpha |F| sign(v) per component
 // (alpha 0.7 for quasi-static runs, 0 for dynamic ones). Gravity acts on the true mass; the
-// inertial mass differs from it only under density scaling.
+// inertial mass differs from it only under density scaling. A deposition stage may put gravity on
+// the inertial mass instead (weight_scaling 1): every ball then falls as if its density were
+// scaled too, so fines do not drift down at g / scale (host/dem/pack_run.cpp); values between 0
+// and 1 unload the bed gradually back to the true weights.
 // Displacements since the last neighbour build are returned so the cycle knows when to rebuild;
 // kFaultFlag marks a ball whose position is not finite or which left the domain along a
 // non-periodic axis.
@@ -15,10 +18,17 @@ constexpr double kFaultFlag = 1e300;
 struct MotionParams {
   math::Vec3 gravity;
   double local_damping = 0.0;
+  double weight_scaling = 0.0; // weight mass = m + weight_scaling (m_inertial - m)
   double dt = 0.0;
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0};
   int periodic[3] = {0, 0, 0};
 };
+
+// The mass gravity acts on: the true mass, or under a deposition stage's weight scaling a blend
+// towards the inertial one.
+MIXDEM_HOST_DEVICE double weight_mass(double mass, double inertial_mass, const MotionParams& p) {
+  return mass + p.weight_scaling * (inertial_mass - mass);
+}
 
 MIXDEM_HOST_DEVICE double damped(double force, double velocity, double alpha) {
   const double sign = velocity > 0.0 ? 1.0 : (velocity < 0.0 ? -1.0 : 0.0);
@@ -44,7 +54,7 @@ MIXDEM_HOST_DEVICE double advance_ball(BallMotion& s, const math::Vec3& f_contac
                                        double inertia, int fixity, const math::Vec3& x_build,
                                        const MotionParams& p) {
   if (!(fixity & FixedTranslation)) {
-    const math::Vec3 f = f_contact + mass * p.gravity;
+    const math::Vec3 f = f_contact + weight_mass(mass, inertial_mass, p) * p.gravity;
     const double inv_m = 1.0 / inertial_mass;
     for (int k = 0; k < 3; ++k)
       s.v[k] += damped(f[k], s.v[k], p.local_damping) * inv_m * p.dt;

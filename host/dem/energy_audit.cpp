@@ -16,6 +16,7 @@ EnergyLedger energy_ledger(const Engine& e) {
   const WallView walls = e.walls;
   const PeriodicBox box = e.box;
   const math::Vec3 g = e.model.gravity;
+  const MotionParams p = e.motion; // the weights the cycle applies
   const int wall_count = static_cast<int>(walls.extent(0));
   const bool listed = list.offsets.extent(0) == static_cast<std::size_t>(e.size() + 1) &&
                       list.slot.extent(0) == list.neighbors.extent(0);
@@ -31,7 +32,7 @@ EnergyLedger energy_ledger(const Engine& e) {
         if (!(b.fixity(i) & ClumpPebble)) { // a pebble's share is its clump's, added below
           kinetic += 0.5 * m * math::norm2(load3(b.velocity, i)) +
                      0.5 * b.inertia(i) * math::norm2(load3(b.angular_velocity, i));
-          potential -= b.mass(i) * math::dot(g, xi);
+          potential -= weight_mass(b.mass(i), m, p) * math::dot(g, xi);
         }
         if (listed)
           for (int c = list.offsets(i); c < list.offsets(i + 1); ++c) {

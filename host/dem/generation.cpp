@@ -162,9 +162,8 @@ double GeneratedBalls::total_solid_volume() const {
 }
 
 GeneratedBalls generate_balls(const std::vector<SizeFraction>& fractions,
-                              const PlacementRegion& region, const GenerationOptions& options) {
-  const math::Vec3 extent = region.max - region.min;
-  if (!(extent.x > 0.0 && extent.y > 0.0 && extent.z > 0.0))
+                              const PlacementRegion& given, const GenerationOptions& options) {
+  if (!(given.max.x > given.min.x && given.max.y > given.min.y && given.max.z > given.min.z))
     throw InputError("particles.region", "region maximum must exceed its minimum on every axis");
   UniformStream uniform(options.seed);
 
@@ -185,17 +184,35 @@ GeneratedBalls generate_balls(const std::vector<SizeFraction>& fractions,
   if (radii.empty()) throw InputError("particles", "the gradation gives no balls");
   std::stable_sort(radii.begin(), radii.end(), std::greater<>());
 
+  PlacementRegion region = given;
+  const std::string region_field =
+      options.solid_fraction ? "particles.initial_solid_fraction" : "particles.region";
+  if (options.solid_fraction) {
+    const double phi = *options.solid_fraction;
+    if (!(phi > 0.0 && phi <= max_random_fill))
+      throw InputError(region_field,
+                       fmt::format("must be in (0, {:g}], got {:g}", max_random_fill, phi));
+    const double base = (given.max.x - given.min.x) * (given.max.y - given.min.y);
+    const double height = out.total_solid_volume() / (base * phi);
+    if (height > given.max.z - given.min.z)
+      throw InputError(region_field,
+                       fmt::format("{:g} needs a region {:.4g} m high for the {:.6g} m3 of balls, "
+                                   "but the region (box.size or particles.region_max) is {:.4g} m "
+                                   "high; raise the fraction",
+                                   phi, height, out.total_solid_volume(),
+                                   given.max.z - given.min.z));
+    region.max.z = region.min.z + height;
+  }
+  const math::Vec3 extent = region.max - region.min;
   const double region_volume = extent.x * extent.y * extent.z;
   const double fill = out.total_solid_volume() / region_volume;
-  // Random sequential addition jams far below this; beyond it no attempt can succeed.
-  constexpr double impossible_fill = 0.64;
-  if (fill > impossible_fill)
+  if (fill > max_random_fill)
     throw InputError("particles.region",
                      fmt::format("{} balls hold {:.1f}% of the region volume, more than random "
                                  "placement can reach ({:.0f}%); enlarge the region",
-                                 radii.size(), 100.0 * fill, 100.0 * impossible_fill));
+                                 radii.size(), 100.0 * fill, 100.0 * max_random_fill));
   if (2.0 * radii.front() > std::min({extent.x, extent.y, extent.z}))
-    throw InputError("particles.region",
+    throw InputError(region_field,
                      "a ball of radius " + mm(radii.front()) + " does not fit in the region");
 
   PlacementGrid grid(region, radii.back());
@@ -215,12 +232,14 @@ GeneratedBalls generate_balls(const std::vector<SizeFraction>& fractions,
       placed = true;
     }
     if (!placed)
-      throw InputError("particles.region",
-                       fmt::format("could not place ball {} of {} (radius {}) without overlap "
-                                   "after {} attempts; the balls hold {:.1f}% of the region "
-                                   "volume; enlarge the region or generate fewer balls",
-                                   b + 1, radii.size(), mm(r), options.max_attempts_per_ball,
-                                   100.0 * fill));
+      throw InputError(
+          region_field,
+          fmt::format("could not place ball {} of {} (radius {}) without overlap "
+                      "after {} attempts; the balls hold {:.1f}% of the region "
+                      "volume; {}",
+                      b + 1, radii.size(), mm(r), options.max_attempts_per_ball, 100.0 * fill,
+                      options.solid_fraction ? "lower the fraction"
+                                             : "enlarge the region or generate fewer balls"));
   }
   return out;
 }

@@ -46,8 +46,14 @@ struct PlacementRegion {
   math::Vec3 min, max; // balls lie wholly inside
 };
 
+// Random sequential addition jams below this solid fraction; beyond it no attempt can succeed.
+constexpr double max_random_fill = 0.64;
+
 struct GenerationOptions {
   std::uint64_t seed = 1;
+  // When set, the region's top comes down to where the balls fill this solid fraction of it
+  // (region volume = solid volume / fraction), so a bed starts near its settled density.
+  std::optional<double> solid_fraction;
   long max_attempts_per_ball = 20000;
   int material = 0;
 };

@@ -178,11 +178,51 @@ void read_particles(const io::DeckTable& root, PackDeck& d) {
     if (src.region.min[a] < 0.0 || src.region.max[a] > d.box.size[a])
       throw p.error(src.region.min[a] < 0.0 ? "region_min" : "region_max",
                     "the placement region must lie inside the box (box.size)");
+  if (p.has("initial_solid_fraction")) {
+    // Generated as dense as the bed will be, the balls fall millimetres, not the box height.
+    const double phi = p.number("initial_solid_fraction");
+    if (!(phi > 0.0 && phi <= max_random_fill))
+      throw p.error(
+          "initial_solid_fraction",
+          fmt::format("must be in (0, {:g}] (random placement cannot fill more), got {:g}",
+                      max_random_fill, phi));
+    src.generation.solid_fraction = phi;
+  }
   const std::int64_t seed = p.integer_or("seed", 1);
   if (seed < 0) throw p.error("seed", "must not be negative");
   src.generation.seed = static_cast<std::uint64_t>(seed);
   src.generation.max_attempts_per_ball = p.integer_or("max_attempts_per_ball", 20000);
   src.generation.material = d.ball_material;
+}
+
+void read_deposition(const io::DeckTable& root, PackDeck& d) {
+  const auto t = root.optional_table("deposition");
+  if (!t) return;
+  DepositionSpec dep;
+  dep.cycles = t->integer("cycles");
+  if (dep.cycles < 1)
+    throw t->error("cycles", fmt::format("must be at least 1, got {}", dep.cycles));
+  dep.scaled_weight = t->boolean_or("scaled_weight", true);
+  if (dep.scaled_weight && !d.model.density_scaling)
+    throw t->error("scaled_weight", "needs model.density_scaling = true (without it the inertial "
+                                    "mass is the true mass)");
+  if (dep.scaled_weight && d.clumps)
+    throw t->error("scaled_weight", "not available with [clumps] (clumps keep true weights)");
+  dep.unload_cycles = t->integer_or("unload_cycles", 0);
+  if (dep.unload_cycles < 0 || dep.unload_cycles > dep.cycles)
+    throw t->error("unload_cycles", fmt::format("must be in [0, deposition.cycles = {}], got {}",
+                                                dep.cycles, dep.unload_cycles));
+  if (dep.unload_cycles > 0 && !dep.scaled_weight)
+    throw t->error("unload_cycles", "unloads scaled weights; set scaled_weight = true");
+  // Stages change on limit checks, so a restart from a checkpoint sees the same steps.
+  for (const char* k : {"cycles", "unload_cycles"})
+    if (t->integer_or(k, 0) % d.limits.check_interval != 0)
+      throw t->error(
+          k, fmt::format("must be a multiple of run.check_interval ({})", d.limits.check_interval));
+  dep.local_damping = t->number_or("local_damping", d.model.local_damping);
+  if (!(dep.local_damping >= 0.0 && dep.local_damping < 1.0))
+    throw t->error("local_damping", fmt::format("must be in [0, 1), got {:g}", dep.local_damping));
+  d.deposition = dep;
 }
 
 void read_run(const io::DeckTable& root, PackDeck& d) {
@@ -252,6 +292,13 @@ void read_output(const io::DeckTable& root, PackDeck& d) {
 
 } // namespace
 
+double DepositionSpec::weight_scaling(long cycle) const {
+  if (!scaled_weight || cycle >= cycles) return 0.0;
+  const long left = cycles - cycle;
+  return left >= unload_cycles ? 1.0
+                               : static_cast<double>(left) / static_cast<double>(unload_cycles);
+}
+
 PackDeck parse_pack_deck(const std::string& text, const std::string& name) {
   const io::DeckTable root = io::parse_deck(text, name);
   PackDeck d;
@@ -261,6 +308,7 @@ PackDeck parse_pack_deck(const std::string& text, const std::string& name) {
   read_model(root, d);
   read_particles(root, d);
   read_run(root, d);
+  read_deposition(root, d);
   read_measure(root, d);
   read_output(root, d);
   root.finish();

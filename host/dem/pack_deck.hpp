@@ -36,6 +36,22 @@ struct MeasureSpec {
   std::vector<double> hide_below; // ball-hiding radii: statistics of balls >= each (seed 5.3.6)
 };
 
+// Optional first stage of the run (seed 5.3.2 drops the balls, then compacts them to
+// equilibrium): for `cycles` cycles the balls fall with their own local damping and, under
+// density scaling, with gravity on the scaled inertial mass (each ball falls as a ball of its
+// scaled density would, instead of fines drifting down at g / scale). Over its last
+// `unload_cycles` the weights return linearly to the true ones, so the bed unloads quasi-statically
+// instead of springing back. The equilibrium check starts after it, with the true weights and the
+// model's damping.
+struct DepositionSpec {
+  long cycles = 0;
+  bool scaled_weight = true;
+  long unload_cycles = 0;
+  double local_damping = 0.7;
+  // Weight scaling (Simulation::set_weight_scaling) for the chunk starting at `cycle`.
+  double weight_scaling(long cycle) const;
+};
+
 struct OutputSpec {
   std::string directory;        // "" = the deck's name without extension, in the working folder
   long snapshot_interval = 0;   // cycles between HDF5 snapshots, 0 = final snapshot only
@@ -51,6 +67,7 @@ struct PackDeck {
   int ball_material = 0;
   ParticleSource particles; // may be empty when the deck has clumps
   std::optional<ClumpSource> clumps;
+  std::optional<DepositionSpec> deposition;
   RunLimits limits;
   MeasureSpec measure;
   OutputSpec output;

@@ -203,6 +203,7 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
     return interval > 0 ? (cycle / interval + 1) * interval : LONG_MAX;
   };
 
+  const long deposition_end = deck.deposition ? deck.deposition->cycles : 0;
   ProgressLine progress(options.progress);
   StopReason reason = StopReason::CycleLimit;
   double run_s = 0.0, output_s = 0.0;
@@ -212,13 +213,27 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
       const long snap_at = next_multiple(cycle, deck.output.snapshot_interval);
       const long check_at = next_multiple(cycle, deck.output.checkpoint_interval);
       const long limit_at = deck.limits.max_cycles.value_or(LONG_MAX);
-      const long until = std::min({snap_at, check_at, limit_at});
+      // The stage follows from the cycle count alone, so a restart resumes it bit-identically.
+      const bool depositing = cycle < deposition_end;
+      sim->set_weight_scaling(depositing ? deck.deposition->weight_scaling(cycle) : 0.0);
+      sim->set_local_damping(depositing ? deck.deposition->local_damping
+                                        : deck.model.local_damping);
+      // Chunks end where unloading starts; while unloading, the weights step down once per check
+      // interval.
+      const long unload_from =
+          deposition_end - (deck.deposition ? deck.deposition->unload_cycles : 0);
+      const long stage_end = !depositing ? LONG_MAX
+                             : cycle < unload_from
+                                 ? unload_from
+                                 : std::min(deposition_end, cycle + deck.limits.check_interval);
+      const long until = std::min({snap_at, check_at, limit_at, stage_end});
       if (until <= cycle) {
         reason = StopReason::CycleLimit;
         break;
       }
       RunLimits l = deck.limits;
       l.max_cycles = until - cycle;
+      if (depositing) l.unbalanced_ratio.reset(); // equilibrium only under the true weights
       if (deck.limits.max_wall_seconds) {
         l.max_wall_seconds = *deck.limits.max_wall_seconds - seconds_since(start);
         if (*l.max_wall_seconds <= 0.0) {
@@ -251,6 +266,8 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
                                           : std::string("no checkpoint was written")));
   }
   progress.finish();
+  // Results judge the bed under its true weights, also when the run ended while depositing.
+  sim->set_weight_scaling(0.0);
 
   const Clock::time_point out_start = Clock::now();
   const long cycles_run = sim->cycle_count() - start_cycle;
@@ -278,9 +295,23 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
   j["physical_time"] = sim->physical_time();
   j["simulated_time_s"] = sim->time();
   j["stop_reason"] = reason_name(reason);
+  j["unbalanced_measure"] = deck.limits.measure == UnbalancedMeasure::Max ? "max" : "mean";
+  if (deck.limits.unbalanced_ratio) j["unbalanced_tolerance"] = *deck.limits.unbalanced_ratio;
+  if (deck.deposition)
+    j["deposition"] = {{"cycles", deck.deposition->cycles},
+                       {"scaled_weight", deck.deposition->scaled_weight},
+                       {"unload_cycles", deck.deposition->unload_cycles},
+                       {"local_damping", deck.deposition->local_damping},
+                       {"completed", sim->cycle_count() >= deck.deposition->cycles}};
   // Undefined (infinite) while no ball touches another: null rather than a non-number.
   const double unbalanced = sim->unbalanced_ratio(deck.limits.measure);
   j["unbalanced_ratio"] = std::isfinite(unbalanced) ? nlohmann::json(unbalanced) : nlohmann::json();
+  const double max_ratio = sim->unbalanced_ratio(UnbalancedMeasure::Max);
+  const double mean_ratio = sim->unbalanced_ratio(UnbalancedMeasure::Mean);
+  j["unbalanced_ratio_max"] =
+      std::isfinite(max_ratio) ? nlohmann::json(max_ratio) : nlohmann::json();
+  j["unbalanced_ratio_mean"] =
+      std::isfinite(mean_ratio) ? nlohmann::json(mean_ratio) : nlohmann::json();
   j["kinetic_energy_j"] = sim->kinetic_energy();
   j["contacts"] = contacts.size();
   j["particle_steps_per_s"] =

@@ -395,6 +395,31 @@ void Simulation::fix_particle(std::int64_t user_id, bool translation, bool rotat
   Kokkos::deep_copy(m_engine->balls.fixity, fix);
 }
 
+void Simulation::set_local_damping(double alpha) {
+  if (!(alpha >= 0.0 && alpha < 1.0))
+    throw InputError("local_damping", fmt::format("must lie in [0, 1), got {}", alpha));
+  m_engine->motion.local_damping = alpha;
+}
+
+void Simulation::set_weight_scaling(double s) {
+  Engine& e = *m_engine;
+  if (!(s >= 0.0 && s <= 1.0))
+    throw InputError("weight_scaling", fmt::format("must lie in [0, 1], got {}", s));
+  if (s > 0.0 && !e.model.density_scaling)
+    throw InputError("weight_scaling", "needs density scaling (without it the inertial mass is "
+                                       "the true mass)");
+  if (s > 0.0 && e.clumps.size() > 0)
+    throw InputError("weight_scaling", "not available with clumps (they keep true weights)");
+  e.motion.weight_scaling = s;
+}
+
+double Simulation::local_damping() const {
+  return m_engine->motion.local_damping;
+}
+double Simulation::weight_scaling() const {
+  return m_engine->motion.weight_scaling;
+}
+
 void Simulation::set_wall_velocity(std::size_t wall, const math::Vec3& velocity) {
   Engine& e = *m_engine;
   if (wall >= e.walls_host.size())
@@ -545,6 +570,7 @@ double Simulation::kinetic_energy() const {
 double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
   const BallViews b = m_engine->balls;
   const math::Vec3 g = m_engine->model.gravity;
+  const MotionParams p = m_engine->motion; // a deposition stage may scale the weights
   double unbalanced = 0.0, contact = 0.0;
   long free_balls = 0, ends = 0;
   if (measure == UnbalancedMeasure::Max) {
@@ -552,7 +578,8 @@ double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
         "mixdem::Simulation::unbalanced_max", StaticRange(0, b.size()),
         KOKKOS_LAMBDA(int i, double& u) {
           if (b.fixity(i) & FixedTranslation) return;
-          const double f = math::norm(load3(b.force, i) + b.mass(i) * g);
+          const double w = weight_mass(b.mass(i), b.inertial_mass(i), p);
+          const double f = math::norm(load3(b.force, i) + w * g);
           u = f > u ? f : u;
         },
         Kokkos::Max<double>(unbalanced));
@@ -571,7 +598,7 @@ double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
         c += b.contact_force_sum(i);
         ne += b.contact_count(i);
         if (b.fixity(i) & FixedTranslation) return;
-        u += math::norm(load3(b.force, i) + b.mass(i) * g);
+        u += math::norm(load3(b.force, i) + weight_mass(b.mass(i), b.inertial_mass(i), p) * g);
         ++nf;
       },
       unbalanced, contact, free_balls, ends);

@@ -107,6 +107,15 @@ public:
   // time step and the step itself are recomputed; an explicit model time step now above the
   // critical one is refused (InputError) and the old material kept.
   void set_material(int index, const Material& material);
+  // Deposition stage of a packing run (host/dem/pack_run.cpp): local damping from now on, and
+  // the weight scaling s in [0, 1]: gravity acts on m + s (m_inertial - m), the true mass at 0,
+  // the density-scaled inertial mass at 1 (s > 0 needs density scaling and no clumps; InputError
+  // otherwise). The unbalanced ratio and the energy audit use the same weights. Not part of the
+  // model: checkpoints keep the model's damping and true weights.
+  void set_local_damping(double alpha);
+  void set_weight_scaling(double s);
+  double local_damping() const;
+  double weight_scaling() const;
   // Prescribed wall velocity from now on (servo control, loading platens).
   void set_wall_velocity(std::size_t wall, const math::Vec3& velocity);
   std::vector<Wall> walls() const; // current wall positions

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace mixdem::dem;
@@ -180,4 +181,92 @@ TEST(Generation, BadFractionsAreInputErrors) {
               fractions_from_gradation({0.0125, 0.019}, {100, 93.2}, 0.0125, 1.0);
             }).find("largest first"),
             std::string::npos);
+}
+
+namespace {
+
+// Balls that overlap, by a sweep in x: a pair can overlap only when their centres are closer in
+// x than r_i + r_max.
+long overlapping_pairs(const ParticleSet& p) {
+  std::vector<std::size_t> by_x(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return p.position[a].x < p.position[b].x; });
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  long overlaps = 0;
+  for (std::size_t a = 0; a < by_x.size(); ++a) {
+    const std::size_t i = by_x[a];
+    for (std::size_t b = a + 1; b < by_x.size(); ++b) {
+      const std::size_t j = by_x[b];
+      if (p.position[j].x - p.position[i].x > p.radius[i] + r_max) break;
+      if (mixdem::math::norm(p.position[i] - p.position[j]) < p.radius[i] + p.radius[j]) ++overlaps;
+    }
+  }
+  return overlaps;
+}
+
+// Every ball inside the box's base and below `top`.
+void expect_inside(const ParticleSet& p, double top) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_LE(p.position[i].z + p.radius[i], top * (1.0 + 1e-12)) << i;
+    EXPECT_GE(p.position[i].z - p.radius[i], 0.0) << i;
+    EXPECT_GE(p.position[i].x - p.radius[i], 0.0) << i;
+    EXPECT_LE(p.position[i].y + p.radius[i], 0.3) << i;
+  }
+}
+
+} // namespace
+
+// initial_solid_fraction: the region's top comes down to where the balls fill the fraction, and
+// random sequential addition still places every ball of Table 5-9 without overlap.
+TEST(Generation, DenseRegionFromSolidFractionKeepsTable5_9AndHasNoOverlaps) {
+  GenerationOptions o;
+  o.solid_fraction = 0.5;
+  const auto balls = generate_balls(seed_fractions(4), seed_box, o); // model 2, 17389 balls
+  ASSERT_EQ(balls.particles.size(), 17389u);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(balls.fractions[i].count, table_5_9_counts[i]);
+  EXPECT_NEAR(balls.total_solid_volume() * 1e9, 11551233.0, 1.5e-3 * 11551233.0);
+  // Region height = solid volume / (0.3 m x 0.3 m x 0.5), about 0.257 m.
+  const double top = balls.total_solid_volume() / (0.09 * 0.5);
+  EXPECT_NEAR(top, 11551233e-9 / 0.045, 1.5e-3 * top);
+  expect_inside(balls.particles, top);
+  EXPECT_EQ(overlapping_pairs(balls.particles), 0);
+}
+
+// The model 3 deck's 60 %: its fines fill the voids between the coarse balls.
+TEST(Generation, Model3AtSixtyPercentSolidHasNoOverlapsSlow) {
+  GenerationOptions o;
+  o.solid_fraction = 0.6;
+  o.seed = 53;
+  const auto balls = generate_balls(seed_fractions(5), seed_box, o);
+  ASSERT_EQ(balls.particles.size(), 82839u);
+  EXPECT_NEAR(balls.total_solid_volume() * 1e9, 13240409.0, 1.5e-3 * 13240409.0);
+  expect_inside(balls.particles, balls.total_solid_volume() / (0.09 * 0.6));
+  EXPECT_EQ(overlapping_pairs(balls.particles), 0);
+}
+
+TEST(Generation, SolidFractionOutOfReachIsAnInputErrorNamingTheKey) {
+  auto f = seed_fractions(3);
+  GenerationOptions o;
+  o.solid_fraction = 0.7;
+  const std::string high = input_error_message([&] { generate_balls(f, seed_box, o); });
+  EXPECT_NE(high.find("particles.initial_solid_fraction: must be in (0, 0.64], got 0.7"),
+            std::string::npos)
+      << high;
+  // 8650628 mm3 at 1 % over 0.09 m2 needs 9.61 m; the box is 0.5 m high.
+  o.solid_fraction = 0.01;
+  const std::string low = input_error_message([&] { generate_balls(f, seed_box, o); });
+  EXPECT_NE(low.find("particles.initial_solid_fraction: 0.01 needs a region 9.6"),
+            std::string::npos)
+      << low;
+  EXPECT_NE(low.find("is 0.5 m high"), std::string::npos) << low;
+  // Within the hard limit but beyond what placement reaches in few attempts: named the same way.
+  o.solid_fraction = 0.62;
+  o.max_attempts_per_ball = 20;
+  const std::string jam = input_error_message([&] { generate_balls(f, seed_box, o); });
+  EXPECT_NE(jam.find("particles.initial_solid_fraction: could not place ball"), std::string::npos)
+      << jam;
+  EXPECT_NE(jam.find("lower the fraction"), std::string::npos) << jam;
 }

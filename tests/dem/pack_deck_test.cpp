@@ -149,3 +149,76 @@ TEST(PackDeck, ImpossibleGenerationAndParticlesOutsideTheBox) {
             std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST(PackDeck, DepositionStageAndInitialSolidFraction) {
+  const std::string text = tiny_with("seed = 7\n", "seed = 7\ninitial_solid_fraction = 0.3\n") +
+                           "[deposition]\ncycles = 3000\nlocal_damping = 0.3\n";
+  const PackDeck d = parse_pack_deck(text, "d.toml");
+  EXPECT_DOUBLE_EQ(*d.particles.generation.solid_fraction, 0.3);
+  ASSERT_TRUE(d.deposition.has_value());
+  EXPECT_EQ(d.deposition->cycles, 3000);
+  EXPECT_TRUE(d.deposition->scaled_weight); // the default under density scaling
+  EXPECT_DOUBLE_EQ(d.deposition->local_damping, 0.3);
+  EXPECT_DOUBLE_EQ(d.model.local_damping, 0.7); // the equilibrium stage keeps the model's
+  // 150 balls of 210.4 mm3 on average over 0.06 x 0.06 m at 30 %: 29.2 mm high.
+  const PackParticles p = make_pack_particles(d);
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.particles.size(); ++i)
+    top = std::max(top, p.particles.position[i].z + p.particles.radius[i]);
+  EXPECT_LE(top, p.generated->total_solid_volume() / (0.0036 * 0.3) * (1.0 + 1e-12));
+  EXPECT_GT(top, 0.025);
+  EXPECT_FALSE(parse_pack_deck(read(deck_path("packing_tiny.toml")), "d.toml").deposition);
+  // Unloading over the last 1000 of 3000 cycles: full scaling, then linear back to none.
+  DepositionSpec ramp = *d.deposition;
+  ramp.unload_cycles = 1000;
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(0), 1.0);
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(2000), 1.0);
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(2500), 0.5);
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(2900), 0.1);
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(3000), 0.0);
+  ramp.scaled_weight = false;
+  EXPECT_DOUBLE_EQ(ramp.weight_scaling(0), 0.0);
+}
+
+TEST(PackDeck, BadDepositionAndSolidFractionNameTheKey) {
+  const auto message = [](const std::string& text) {
+    return input_error_message([&] { parse_pack_deck(text, "d.toml"); });
+  };
+  const std::string base = read(deck_path("packing_tiny.toml"));
+  EXPECT_NE(message(tiny_with("seed = 7\n", "seed = 7\ninitial_solid_fraction = 0.7\n"))
+                .find("particles.initial_solid_fraction: must be in (0, 0.64] (random placement "
+                      "cannot fill more), got 0.7"),
+            std::string::npos);
+  EXPECT_NE(message(tiny_with("seed = 7\n", "seed = 7\ninitial_solid_fraction = 0\n"))
+                .find("particles.initial_solid_fraction: must be in (0, 0.64]"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\ncycles = 0\n")
+                .find("deposition.cycles: must be at least 1, got 0"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\nlocal_damping = 0.3\n").find("deposition.cycles"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\ncycles = 100\nlocal_damping = 1.5\n")
+                .find("deposition.local_damping: must be in [0, 1), got 1.5"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\ncycles = 100\nunload_cycles = 200\n")
+                .find("deposition.unload_cycles: must be in [0, deposition.cycles = 100], got 200"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\ncycles = 1000\nunload_cycles = 150\n")
+                .find("deposition.unload_cycles: must be a multiple of run.check_interval (100)"),
+            std::string::npos);
+  EXPECT_NE(message(base + "[deposition]\ncycles = 100\nweight = 1\n")
+                .find("deposition.weight: unknown key"),
+            std::string::npos);
+  const std::string unscaled = tiny_with("density_scaling = true", "density_scaling = false") +
+                               "[deposition]\ncycles = 100\n";
+  EXPECT_NE(message(unscaled).find("deposition.scaled_weight: needs model.density_scaling = true"),
+            std::string::npos);
+  EXPECT_FALSE(
+      parse_pack_deck(unscaled + "scaled_weight = false\n", "d.toml").deposition->scaled_weight);
+  // 31566 mm3 of balls at 1 % over 0.06 x 0.06 m would need 0.88 m; the box is 0.08 m high.
+  const PackDeck low =
+      parse_pack_deck(tiny_with("seed = 7\n", "seed = 7\ninitial_solid_fraction = 0.01\n"), "d");
+  const std::string m = input_error_message([&] { make_pack_particles(low); });
+  EXPECT_NE(m.find("particles.initial_solid_fraction: 0.01 needs a region 0.8"), std::string::npos)
+      << m;
+}

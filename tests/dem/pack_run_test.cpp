@@ -155,3 +155,33 @@ TEST(PackRun, RestartFromACheckpointContinuesBitIdentically) {
             data_lines(s.dir / "continued" / "particles.csv"));
   EXPECT_EQ(r.results.count("generation"), 0u); // the balls came from the checkpoint
 }
+
+// A deposition stage (scaled weights, its own damping) for the first 1000 cycles, unloading over
+// the last 500: a restart from a checkpoint inside the unloading resumes it, and the stage changes
+// the bed (it is not a no-op).
+TEST(PackRun, RestartInsideTheDepositionStageContinuesBitIdentically) {
+  Scratch s;
+  const auto deck = [](long cycles) {
+    std::string d = small_deck("max_cycles = " + std::to_string(cycles) +
+                               "\n[deposition]\ncycles = 1000\nunload_cycles = 500\n"
+                               "local_damping = 0.3\n");
+    d.replace(d.find("local_damping = 0.7"), 19, "local_damping = 0.7\ndensity_scaling = true");
+    return d;
+  };
+  const auto straight = run(deck(1400), s.dir / "straight");
+  EXPECT_EQ(straight.results["deposition"]["cycles"], 1000);
+  EXPECT_EQ(straight.results["deposition"]["completed"], true);
+  EXPECT_EQ(straight.results["deposition"]["local_damping"], 0.3);
+  EXPECT_TRUE(straight.results.contains("unbalanced_ratio_mean"));
+  run(deck(700), s.dir / "first");
+  fs::copy_file(s.dir / "first" / "checkpoint.h5", s.dir / "at700.h5");
+  const auto r = run(deck(1400), s.dir / "continued", (s.dir / "at700.h5").string());
+  EXPECT_EQ(r.results["cycles_this_run"], 700);
+  EXPECT_EQ(data_lines(s.dir / "straight" / "particles.csv"),
+            data_lines(s.dir / "continued" / "particles.csv"));
+  std::string plain = deck(1400);
+  plain.erase(plain.find("[deposition]"));
+  run(plain, s.dir / "plain");
+  EXPECT_NE(data_lines(s.dir / "straight" / "particles.csv"),
+            data_lines(s.dir / "plain" / "particles.csv"));
+}
