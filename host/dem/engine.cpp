@@ -153,8 +153,9 @@ void Engine::step() {
     next.velocity = Vec3View("mixdem::Engine::velocity", size());
     next.angular_velocity = Vec3View("mixdem::Engine::angular_velocity", size());
   }
-  // A list restored from a checkpoint carries no pair slots (they derive from it).
-  if (list.offsets.extent(0) > 0 && list.slot.extent(0) != list.neighbors.extent(0))
+  // A list restored from a checkpoint carries no pair slots or stages (they derive from it).
+  if (list.offsets.extent(0) > 0 &&
+      (list.slot.extent(0) != list.neighbors.extent(0) || list.stages.extent(0) == 0))
     assign_pair_slots(list, balls.tag);
   double worst = law->run(*this);
   if (clumps.size() > 0)

@@ -27,8 +27,14 @@ struct NeighborList {
   ScalarView normal_force;               // normal force at the last force pass, N
   // One evaluation per contact (pair_slots.hpp): derived from the arrays above after each build.
   IndexView slot;
+  // Results of one cycle, at index slot & ring_mask: a ring only as long as the pairs live at once
+  // in the staged cycle below, so they are read back from cache, not from memory.
   Kokkos::View<double* [8], ExecSpace> pair_result;
   Kokkos::View<char*, ExecSpace> pair_touching; // per slot, so a gather skips a gap in L1/L2
+  int ring_mask = -1;
+  // Cycle stages (host): stage s evaluates the pairs owned by balls below stages(s, 0), then
+  // gathers the balls below stages(s, 1), whose partners all lie below stages(s, 0).
+  Kokkos::View<int* [2], Kokkos::HostSpace> stages;
   int entries() const { return static_cast<int>(neighbors.extent(0)); }
 };
 

@@ -10,6 +10,9 @@
 // ball are the end of its segment and the mirror is found by binary search.
 #include "kokkos_kernels/neighbor/neighbor_list.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace mixdem::dem {
 
 // What the pair pass leaves for the gather pass, per touching pair: the force on b, the torque
@@ -24,6 +27,77 @@ enum PairResultField : int {
   kPairResultFields = 8
 };
 using PairResultView = decltype(NeighborList::pair_result); // (pairs, kPairResultFields)
+
+// The staged cycle. With the two passes over all balls, every pair result is written in the pair
+// pass and read back twice in the gather pass after the whole list has gone by: from memory once
+// the results outgrow the cache (1e6 balls: 250 MB of slots; perf put a third of the gather on
+// that load, and 1e6 balls ran at 66 % of the 1e4 rate). In the spatial order a ball's partners
+// lie within a band of indices around it, so the cycle runs in stages of kStageBalls: the pairs
+// owned by the next stage of balls, then the gather of every ball whose partners are all paired,
+// a band behind. Results then live for a band only and sit in a ring of slots indexed slot &
+// ring_mask, sized for the widest band of live pairs (the whole list when the bands are wide,
+// as before). Each pair and each ball is computed exactly as in two whole passes, so the results
+// do not change; only the order of the work does.
+constexpr int kStageBalls = 8192;
+
+inline void schedule_stages(NeighborList& list, const IndexView& first, int pairs) {
+  const int n = static_cast<int>(list.offsets.extent(0)) - 1;
+  const int blocks = (n + kDynamicChunk - 1) / kDynamicChunk;
+  const IndexView offsets = list.offsets, neighbors = list.neighbors, slot = list.slot;
+  // Lowest and highest owner of the pairs each block gathers: the ball itself, or the partner of
+  // an entry it does not own.
+  Kokkos::View<int* [2], ExecSpace> band("mixdem::pair_slots::band", blocks);
+  Kokkos::parallel_for(
+      "mixdem::pair_slots::band", StaticRange(0, blocks), KOKKOS_LAMBDA(int k) {
+        const int begin = k * kDynamicChunk;
+        const int end = begin + kDynamicChunk < n ? begin + kDynamicChunk : n;
+        int lo = begin, hi = end - 1;
+        for (int e = offsets(begin); e < offsets(end); ++e) {
+          if (slot(e) >= 0) continue;
+          const int j = neighbors(e);
+          lo = j < lo ? j : lo;
+          hi = j > hi ? j : hi;
+        }
+        band(k, 0) = lo;
+        band(k, 1) = hi;
+      });
+  auto band_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), band);
+  auto first_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), first);
+  // need[k]: the pairs owned by balls up to need[k] must be done before block k (or any later
+  // one, as blocks are gathered in order) is gathered; low[k]: the lowest owner whose slots block
+  // k or a later one reads.
+  std::vector<int> need(blocks), low(blocks + 1, n);
+  for (int k = 0; k < blocks; ++k)
+    need[k] = k > 0 ? std::max(need[k - 1], band_h(k, 1)) : band_h(k, 1);
+  for (int k = blocks - 1; k >= 0; --k)
+    low[k] = std::min(low[k + 1], band_h(k, 0));
+  std::vector<int> stage_end;
+  long window = 0;
+  for (int paired = 0, gathered = 0; gathered < blocks;) {
+    const int lowest = low[gathered];
+    paired = std::min(n, paired + kStageBalls);
+    while (gathered < blocks && need[gathered] < paired)
+      ++gathered;
+    window = std::max(window, static_cast<long>(first_h(paired) - first_h(lowest)));
+    stage_end.push_back(paired);
+    stage_end.push_back(std::min(n, gathered * kDynamicChunk));
+  }
+  list.stages = Kokkos::View<int* [2], Kokkos::HostSpace>("mixdem::NeighborList::stages",
+                                                          stage_end.size() / 2);
+  for (std::size_t s = 0; s < stage_end.size() / 2; ++s) {
+    list.stages(s, 0) = stage_end[2 * s];
+    list.stages(s, 1) = stage_end[2 * s + 1];
+  }
+  long ring = 1;
+  while (ring < window)
+    ring *= 2;
+  list.ring_mask = ring < pairs ? static_cast<int>(ring - 1) : -1;
+  const int length = ring < pairs ? static_cast<int>(ring) : pairs;
+  list.pair_result = PairResultView(
+      Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), length);
+  list.pair_touching =
+      Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", length);
+}
 
 inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
@@ -41,9 +115,6 @@ inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
   list.slot =
       IndexView(Kokkos::view_alloc("mixdem::NeighborList::slot", Kokkos::WithoutInitializing),
                 list.entries());
-  list.pair_result = PairResultView(
-      Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), pairs);
-  list.pair_touching = Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", pairs);
   const IndexView slot = list.slot;
   Kokkos::parallel_for(
       "mixdem::pair_slots::assign", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
@@ -65,6 +136,7 @@ inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
           slot(e) = -1 - (first(j) + (lo - (offsets(j + 1) - owned(j))));
         }
       });
+  schedule_stages(list, first, pairs);
 }
 
 } // namespace mixdem::dem
