@@ -38,10 +38,31 @@ using PairResultView = decltype(NeighborList::pair_result); // (pairs, kPairResu
 // ring_mask, sized for the widest band of live pairs (the whole list when the bands are wide,
 // as before). Each pair and each ball is computed exactly as in two whole passes, so the results
 // do not change; only the order of the work does.
+// Every stage costs two launches, i.e. two barriers of the thread team, and a barrier costs a
+// time slice whenever another process holds one of the cores: on the loaded 2-core machine the
+// 82839-ball model-3 bed in 11 stages ran at 0.7-1.2 M particle-steps/s on 2 threads against
+// 2.1-2.6 M in one stage (bench/README.md, "DEM cycle"). So the cycle is staged only when the
+// results of a whole pass would not stay in cache (kStagedCycleBytes of slots, a 1e6-ball bed).
 constexpr int kStageBalls = 8192;
+constexpr long kStagedCycleBytes = 32L << 20;
+
+inline void allocate_pair_results(NeighborList& list, int length) {
+  list.pair_result = PairResultView(
+      Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), length);
+  list.pair_touching =
+      Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", length);
+}
 
 inline void schedule_stages(NeighborList& list, const IndexView& first, int pairs) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
+  if (static_cast<long>(pairs) * kPairResultFields * sizeof(double) <= kStagedCycleBytes) {
+    list.stages =
+        Kokkos::View<int* [2], Kokkos::HostSpace>("mixdem::NeighborList::stages", n > 0 ? 1 : 0);
+    if (n > 0) list.stages(0, 0) = list.stages(0, 1) = n;
+    list.ring_mask = -1;
+    allocate_pair_results(list, pairs);
+    return;
+  }
   const int blocks = (n + kDynamicChunk - 1) / kDynamicChunk;
   const IndexView offsets = list.offsets, neighbors = list.neighbors, slot = list.slot;
   // Lowest and highest owner of the pairs each block gathers: the ball itself, or the partner of
@@ -92,11 +113,7 @@ inline void schedule_stages(NeighborList& list, const IndexView& first, int pair
   while (ring < window)
     ring *= 2;
   list.ring_mask = ring < pairs ? static_cast<int>(ring - 1) : -1;
-  const int length = ring < pairs ? static_cast<int>(ring) : pairs;
-  list.pair_result = PairResultView(
-      Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), length);
-  list.pair_touching =
-      Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", length);
+  allocate_pair_results(list, ring < pairs ? static_cast<int>(ring) : pairs);
 }
 
 inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
