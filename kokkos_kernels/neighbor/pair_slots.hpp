@@ -53,9 +53,12 @@ inline void allocate_pair_results(NeighborList& list, int length) {
       Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", length);
 }
 
-inline void schedule_stages(NeighborList& list, const IndexView& first, int pairs) {
+// The threshold and stage length are parameters for the tests (tests/kernels/pair_schedule_test).
+inline void schedule_stages(NeighborList& list, const IndexView& first, int pairs,
+                            long staged_bytes, int stage_balls) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
-  if (static_cast<long>(pairs) * kPairResultFields * sizeof(double) <= kStagedCycleBytes) {
+  if (static_cast<long>(pairs) * kPairResultFields * static_cast<long>(sizeof(double)) <=
+      staged_bytes) {
     list.stages =
         Kokkos::View<int* [2], Kokkos::HostSpace>("mixdem::NeighborList::stages", n > 0 ? 1 : 0);
     if (n > 0) list.stages(0, 0) = list.stages(0, 1) = n;
@@ -96,7 +99,7 @@ inline void schedule_stages(NeighborList& list, const IndexView& first, int pair
   long window = 0;
   for (int paired = 0, gathered = 0; gathered < blocks;) {
     const int lowest = low[gathered];
-    paired = std::min(n, paired + kStageBalls);
+    paired = std::min(n, paired + stage_balls);
     while (gathered < blocks && need[gathered] < paired)
       ++gathered;
     window = std::max(window, static_cast<long>(first_h(paired) - first_h(lowest)));
@@ -116,7 +119,9 @@ inline void schedule_stages(NeighborList& list, const IndexView& first, int pair
   allocate_pair_results(list, ring < pairs ? static_cast<int>(ring) : pairs);
 }
 
-inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
+inline void assign_pair_slots(NeighborList& list, const IndexView& tag,
+                              long staged_bytes = kStagedCycleBytes,
+                              int stage_balls = kStageBalls) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
   const IndexView offsets = list.offsets, neighbors = list.neighbors;
   IndexView owned("mixdem::pair_slots::owned", n);
@@ -153,7 +158,7 @@ inline void assign_pair_slots(NeighborList& list, const IndexView& tag) {
           slot(e) = -1 - (first(j) + (lo - (offsets(j + 1) - owned(j))));
         }
       });
-  schedule_stages(list, first, pairs);
+  schedule_stages(list, first, pairs, staged_bytes, stage_balls);
 }
 
 } // namespace mixdem::dem
