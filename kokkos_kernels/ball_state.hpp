@@ -65,6 +65,18 @@ MIXDEM_HOST_DEVICE void store3(const Vec3View& v, int i, const math::Vec3& a) {
   v(i, 2) = a.z;
 }
 
+// What both passes of a cycle read of the ball they work for (contact/force_pass.hpp).
+struct BallSample {
+  math::Vec3 x, v, w; // position, velocity, angular velocity
+  double radius, inertial_mass;
+  int material;
+};
+
+MIXDEM_HOST_DEVICE BallSample sample_ball(const BallViews& b, int i) {
+  return {load3(b.position, i), load3(b.velocity, i), load3(b.angular_velocity, i),
+          b.radius(i),          b.inertial_mass(i),   b.material(i)};
+}
+
 // Periodic box for minimum-image distances: length 0 in a direction means not periodic.
 struct PeriodicBox {
   double length[3] = {0.0, 0.0, 0.0};

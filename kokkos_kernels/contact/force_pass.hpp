@@ -53,19 +53,14 @@ template <class Law> struct ForcePass {
       while (e > list.offsets(i) && list.slot(e - 1) >= 0)
         --e;
       if (e == last) return;
-      const math::Vec3 xa = load3(b.position, i);
-      const math::Vec3 va = load3(b.velocity, i);
-      const math::Vec3 wa = load3(b.angular_velocity, i);
-      const double ra = b.radius(i);
-      const double ma = b.inertial_mass(i);
-      const int mat_a = b.material(i);
+      const BallSample a = sample_ball(b, i);
       for (; e < last; ++e) {
         const int j = list.neighbors(e);
         const int slot = list.slot(e) & mask;
-        const math::Vec3 d = box.minimum_image(load3(b.position, j) - xa);
+        const math::Vec3 d = box.minimum_image(load3(b.position, j) - a.x);
         const double rb = b.radius(j);
         const double dist2 = math::norm2(d);
-        if (dist2 >= (ra + rb) * (ra + rb)) {
+        if (dist2 >= (a.radius + rb) * (a.radius + rb)) {
           if (list.active(e)) {
             for (int s = 0; s < Law::state_size; ++s)
               list.state(e, s) = 0.0;
@@ -80,19 +75,19 @@ template <class Law> struct ForcePass {
         const double mb = b.inertial_mass(j);
         const double dist = std::sqrt(dist2);
         ContactKinematics k;
-        k.overlap = ra + rb - dist; // eq. (4.1)
+        k.overlap = a.radius + rb - dist; // eq. (4.1)
         k.normal = d / dist;
-        const double lever_a = ra - 0.5 * k.overlap; // eq. (4.4)
+        const double lever_a = a.radius - 0.5 * k.overlap; // eq. (4.4)
         const double lever_b = rb - 0.5 * k.overlap;
         k.velocity = (vb + math::cross(wb, -lever_b * k.normal)) -
-                     (va + math::cross(wa, lever_a * k.normal));
-        k.radius_a = ra;
+                     (a.v + math::cross(a.w, lever_a * k.normal));
+        k.radius_a = a.radius;
         k.radius_b = rb;
-        k.mass = ma * mb / (ma + mb);
+        k.mass = a.inertial_mass * mb / (a.inertial_mass + mb);
         k.dt = dt;
-        k.spin = 0.5 * (wa + wb);
+        k.spin = 0.5 * (a.w + wb);
         typename Law::State st = Law::load(&list.state(e, 0));
-        const ContactForce out = Law::update(st, k, ball_table(mat_a, b.material(j)));
+        const ContactForce out = Law::update(st, k, ball_table(a.material, b.material(j)));
         Law::store(st, &list.state(e, 0));
         list.active(e) = 1;
         list.normal_force(e) = out.normal;
@@ -107,12 +102,7 @@ template <class Law> struct ForcePass {
       }
     };
     const auto gather = KOKKOS_LAMBDA(int i, double& max_d2) {
-      const math::Vec3 xi = load3(b.position, i);
-      const math::Vec3 vi = load3(b.velocity, i);
-      const math::Vec3 wi = load3(b.angular_velocity, i);
-      const double ri = b.radius(i);
-      const double mi = b.inertial_mass(i);
-      const int mat_i = b.material(i);
+      const BallSample self = sample_ball(b, i);
       math::Vec3 f{}, m{};
       double force_sum = 0.0, force_max = 0.0;
       int contacts = 0;
@@ -131,14 +121,14 @@ template <class Law> struct ForcePass {
           f -= force;
         else
           f += force;
-        m -= (ri - result(r, kHalfOverlap)) * torque;
+        m -= (self.radius - result(r, kHalfOverlap)) * torque;
         force_sum += magnitude;
         force_max = magnitude > force_max ? magnitude : force_max;
         ++contacts;
       }
       for (int w = 0; w < wall_count; ++w) {
         const WallGeometry& g = walls(w);
-        const WallTouch touch = wall_touch(g, xi, ri);
+        const WallTouch touch = wall_touch(g, self.x, self.radius);
         double* st_row = &wc.state(i, w * Law::state_size);
         if (!touch.touching) {
           if (wc.active(i, w)) {
@@ -153,15 +143,15 @@ template <class Law> struct ForcePass {
         ContactKinematics k;
         k.overlap = touch.overlap; // eq. (4.1), ball-wall
         k.normal = touch.normal;
-        const double lever = ri - 0.5 * k.overlap;
-        k.velocity = (vi + math::cross(wi, -lever * k.normal)) - g.velocity;
-        k.radius_a = ri;
-        k.radius_b = ri;
-        k.mass = mi;
+        const double lever = self.radius - 0.5 * k.overlap;
+        k.velocity = (self.v + math::cross(self.w, -lever * k.normal)) - g.velocity;
+        k.radius_a = self.radius;
+        k.radius_b = self.radius;
+        k.mass = self.inertial_mass;
         k.dt = dt;
-        k.spin = 0.5 * wi; // the wall does not spin
+        k.spin = 0.5 * self.w; // the wall does not spin
         typename Law::State st = Law::load(st_row);
-        const ContactForce out = Law::update(st, k, wall_table(w, mat_i));
+        const ContactForce out = Law::update(st, k, wall_table(w, self.material));
         Law::store(st, st_row);
         wc.active(i, w) = 1;
         for (int s = 0; s < 3; ++s)
@@ -178,9 +168,9 @@ template <class Law> struct ForcePass {
       b.contact_force_sum(i) = force_sum;
       b.contact_force_max(i) = force_max;
       b.contact_count(i) = contacts;
-      BallMotion s{xi, vi, wi};
-      const double d2 = advance_ball(s, f, m, b.mass(i), mi, b.inertia(i), b.fixity(i),
-                                     load3(b.position_at_build, i), motion);
+      BallMotion s{self.x, self.v, self.w};
+      const double d2 = advance_ball(s, f, m, b.mass(i), self.inertial_mass, b.inertia(i),
+                                     b.fixity(i), load3(b.position_at_build, i), motion);
       store3(next.position, i, s.x);
       store3(next.velocity, i, s.v);
       store3(next.angular_velocity, i, s.w);
