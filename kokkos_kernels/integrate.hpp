@@ -35,34 +35,40 @@ MIXDEM_HOST_DEVICE double weight_mass(double mass, double inertial_mass, const M
 // Density scaling from the contacts, PFC's kind (contact_inertia): a ball in contact moves with
 // the inertia m = kContactInertiaFactor dt^2 sum k over its contacts' translational stiffnesses
 // (times r^2 for rotation: a contact's moment arm is at most r, its shear stiffness at most k),
-// between kContactInertiaFloor and 1 times its Rayleigh-scaled value; a ball without contacts
-// moves with its true mass. With factor 1 the ball's own oscillator (its inertia on the sum of its
-// springs) has the critical step 2 sqrt(m / sum k) = 2 dt, the central-difference bound with a
-// margin of 2. A bed in contact is then preconditioned by its own stiffness: soft low-stress
+// between kContactInertiaFloor times its true value and its Rayleigh-scaled value; a ball without
+// contacts moves with its true mass. With factor 1 the ball's own oscillator (its inertia on the
+// sum of its springs) has the critical step 2 sqrt(m / sum k) = 2 dt, the central-difference bound
+// with a margin of 2. A bed in contact is then preconditioned by its own stiffness: soft low-stress
 // contacts (Hertz under a few balls' weight) move many times farther per cycle than the Rayleigh
 // step lets them, and the equilibrium the run reports does not depend on inertia at all. Only
 // contacts limit the step, so a free ball falls at g whatever its size (the Rayleigh scaling holds
 // a 1.18 mm ball of model 3 to g / 259). Evaluated every cycle from the current contacts, so it
 // keeps no state. Measured on a 1/9 model-3 proxy (bench/README.md, "Density scaling from the
-// contacts"): factor 1 settled faster than 4 with no fault; a floor of 0.1 was slower than 0.01,
-// 0.001 no faster.
+// contacts"): factor 1 settled faster than 4 with no fault.
 constexpr double kContactInertiaFactor = 1.0;
 // The floor keeps a ball that has only just touched (a Hertz contact's stiffness starts at zero)
-// from turning weightless and diving into its neighbour in one step: it caps the pull of gravity
-// on a coarse ball at 100 g.
-constexpr double kContactInertiaFloor = 0.01;
+// from turning weightless and diving into its neighbour in one step: gravity pulls no ball at more
+// than g / 0.3 = 3.3 g. Relative to the true mass, so coarse and fine balls are held alike (the
+// fourth session's 1 % of the Rayleigh-scaled inertia let coarse balls fall at 100 g and held the
+// finest at 2.6 x their mass). On the 1/9 model-3 proxy, three generation seeds, 40000 cycles
+// (bench/README.md, "Fifth session"): max unbalanced ratio 0.0064 / 0.019 / 0.0091 against 0.032 /
+// 0.245 / 0.063 with the old floor; 0.1 and 1 x the true mass were in between.
+constexpr double kContactInertiaFloor = 0.3;
 
 MIXDEM_HOST_DEVICE double contact_scaled(double rayleigh_scaled, double true_value,
                                          double stiffness, const MotionParams& p) {
   if (!p.contact_inertia) return rayleigh_scaled;
   if (!(stiffness > 0.0)) return true_value;
   const double m = kContactInertiaFactor * stiffness * p.dt * p.dt;
-  const double floor = kContactInertiaFloor * rayleigh_scaled;
-  return m < floor ? floor : (m > rayleigh_scaled ? rayleigh_scaled : m);
+  const double floor = kContactInertiaFloor * true_value; // <= rayleigh_scaled
+  // Clamped as max then min (maxsd/minsd, no branch on the ball's contact state).
+  const double lifted = floor > m ? floor : m;
+  return rayleigh_scaled < lifted ? rayleigh_scaled : lifted;
 }
 
 MIXDEM_HOST_DEVICE double damped(double force, double velocity, double alpha) {
-  const double sign = velocity > 0.0 ? 1.0 : (velocity < 0.0 ? -1.0 : 0.0);
+  const double sign = static_cast<double>(static_cast<int>(velocity > 0.0) -
+                                          static_cast<int>(velocity < 0.0));
   return force - alpha * std::fabs(force) * sign;
 }
 

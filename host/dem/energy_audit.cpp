@@ -18,9 +18,10 @@ EnergyLedger energy_ledger(const Engine& e) {
   const math::Vec3 g = e.model.gravity;
   const MotionParams p = e.motion; // the weights the cycle applies
   // Inertia scaled from the contacts changes from cycle to cycle, so kinetic energy is counted
-  // with its lower bound (integrate.hpp): that stays below the energy gravity and the springs
-  // supply, while a blow-up still shows as velocities squared.
-  const double inertia_share = p.contact_inertia ? kContactInertiaFloor : 1.0;
+  // with its lower bound, kContactInertiaFloor x the true mass and inertia (integrate.hpp): that
+  // stays below the energy gravity and the springs supply, while a blow-up still shows as
+  // velocities squared.
+  const int contact_inertia = p.contact_inertia;
   const int wall_count = static_cast<int>(walls.extent(0));
   const bool listed = list.offsets.extent(0) == static_cast<std::size_t>(e.size() + 1) &&
                       list.slot.extent(0) == list.neighbors.extent(0);
@@ -34,9 +35,9 @@ EnergyLedger energy_ledger(const Engine& e) {
         const double ri = b.radius(i);
         const double m = b.inertial_mass(i);
         if (!(b.fixity(i) & ClumpPebble)) { // a pebble's share is its clump's, added below
-          kinetic +=
-              inertia_share * (0.5 * m * math::norm2(load3(b.velocity, i)) +
-                               0.5 * b.inertia(i) * math::norm2(load3(b.angular_velocity, i)));
+          const double share = contact_inertia ? kContactInertiaFloor * b.mass(i) / m : 1.0;
+          kinetic += share * (0.5 * m * math::norm2(load3(b.velocity, i)) +
+                              0.5 * b.inertia(i) * math::norm2(load3(b.angular_velocity, i)));
           potential -= weight_mass(b.mass(i), m, p) * math::dot(g, xi);
         }
         if (listed)

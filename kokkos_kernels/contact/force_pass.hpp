@@ -118,10 +118,7 @@ template <class Law> struct ForcePass {
         stiffness += result(r, kStiffness);
         const math::Vec3 torque{result(r, kTorqueX), result(r, kTorqueX + 1),
                                 result(r, kTorqueX + 2)};
-        if (owner)
-          f -= force;
-        else
-          f += force;
+        f += (owner ? -1.0 : 1.0) * force; // exact, and no branch on the random owner/partner order
         m -= (self.radius - result(r, kHalfOverlap)) * torque;
         force_sum += magnitude;
         force_max = magnitude > force_max ? magnitude : force_max;

@@ -27,12 +27,17 @@ TEST(ContactInertia, AFreeBallMovesWithItsTrueMass) {
 
 TEST(ContactInertia, InContactTheStiffnessSetsTheInertiaWithinItsBounds) {
   const MotionParams p = contact_mode(1e-5);
-  const double rayleigh = 2.0;
-  // kContactInertiaFactor dt^2 sum k, between the floor and the Rayleigh-scaled value.
+  const double rayleigh = 2.0, true_mass = 0.5;
+  // kContactInertiaFactor dt^2 sum k, between the floor (a share of the true mass) and the
+  // Rayleigh-scaled value.
   const double k_mid = 0.5 * rayleigh / (kContactInertiaFactor * p.dt * p.dt);
-  EXPECT_DOUBLE_EQ(contact_scaled(rayleigh, 0.5, k_mid, p), 0.5 * rayleigh);
-  EXPECT_EQ(contact_scaled(rayleigh, 0.5, 1e-3 * k_mid, p), kContactInertiaFloor * rayleigh);
-  EXPECT_EQ(contact_scaled(rayleigh, 0.5, 1e3 * k_mid, p), rayleigh);
+  EXPECT_DOUBLE_EQ(contact_scaled(rayleigh, true_mass, k_mid, p), 0.5 * rayleigh);
+  EXPECT_EQ(contact_scaled(rayleigh, true_mass, 1e-3 * k_mid, p), kContactInertiaFloor * true_mass);
+  EXPECT_EQ(contact_scaled(rayleigh, true_mass, 1e3 * k_mid, p), rayleigh);
+  // Below the true mass, but never below its floor: gravity pulls at most g / floor.
+  const double k_light = 0.5 * true_mass / (kContactInertiaFactor * p.dt * p.dt);
+  ASSERT_GT(0.5, kContactInertiaFloor);
+  EXPECT_DOUBLE_EQ(contact_scaled(rayleigh, true_mass, k_light, p), 0.5 * true_mass);
 }
 
 // The ball's own oscillator (its inertia on the sum of its springs) is then stable: a ball on a
@@ -62,7 +67,7 @@ TEST(ContactInertia, ABallOnItsSpringStaysBoundedAndMovesFasterThanRayleighScale
   EXPECT_LT(settle(1, scaled_step), 1e-6 * start);
   EXPECT_LT(settle(0, rayleigh_step), 1e-6 * start);
   const double scaled = kContactInertiaFactor * k * dt * dt;
-  ASSERT_GT(scaled, kContactInertiaFloor * rayleigh);
+  ASSERT_GT(scaled, kContactInertiaFloor * mass);
   ASSERT_LT(scaled, rayleigh);
   EXPECT_NEAR(scaled_step / rayleigh_step, rayleigh / scaled, 1e-9 * rayleigh / scaled);
 }
