@@ -33,7 +33,7 @@ using PairResultView = decltype(NeighborList::pair_result); // (pairs, kPairResu
 // pass and read back twice in the gather pass after the whole list has gone by: from memory once
 // the results outgrow the cache (1e6 balls: 250 MB of slots; perf put a third of the gather on
 // that load, and 1e6 balls ran at 66 % of the 1e4 rate). In the spatial order a ball's partners
-// lie within a band of indices around it, so the cycle runs in stages of kStageBalls: the pairs
+// lie within a band of indices around it, so the cycle runs in stages (default_stage_balls()): the pairs
 // owned by the next stage of balls, then the gather of every ball whose partners are all paired,
 // a band behind. Results then live for a band only and sit in a ring of slots indexed slot &
 // ring_mask, sized for the widest band of live pairs (the whole list when the bands are wide,
@@ -44,7 +44,15 @@ using PairResultView = decltype(NeighborList::pair_result); // (pairs, kPairResu
 // 82839-ball model-3 bed in 11 stages ran at 0.7-1.2 M particle-steps/s on 2 threads against
 // 2.1-2.6 M in one stage (bench/README.md, "DEM cycle"). So the cycle is staged only when the
 // results of a whole pass would not stay in cache (kStagedCycleBytes of slots, a 1e6-ball bed).
-constexpr int kStageBalls = 8192;
+// A stage ends in a barrier at which every thread waits for the slowest one's last chunk, so a
+// stage holds kStageBallsPerThread balls per thread. Resting 1e6-ball lattice (bench/README.md,
+// "Fifth session"): 8192 balls per stage on 2 threads 7.9-8.1 M particle-steps/s, 32768 10.0-10.2 M;
+// on 1 thread 8192 and 16384 run alike (5.6-5.8 M), 32768 5 % slower (a longer ring of results).
+constexpr int kStageBallsPerThread = 16384;
+inline int default_stage_balls() {
+  const long balls = static_cast<long>(kStageBallsPerThread) * ExecSpace().concurrency();
+  return balls < (1L << 30) ? static_cast<int>(balls) : (1 << 30);
+}
 constexpr long kStagedCycleBytes = 32L << 20;
 
 inline void allocate_pair_results(NeighborList& list, int length) {
@@ -122,7 +130,7 @@ inline void schedule_stages(NeighborList& list, const IndexView& first, int pair
 
 inline void assign_pair_slots(NeighborList& list, const IndexView& tag,
                               long staged_bytes = kStagedCycleBytes,
-                              int stage_balls = kStageBalls) {
+                              int stage_balls = default_stage_balls()) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
   const IndexView offsets = list.offsets, neighbors = list.neighbors;
   IndexView owned("mixdem::pair_slots::owned", n);
