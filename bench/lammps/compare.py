@@ -102,6 +102,7 @@ def lammps_input(balls, args, dt):
 atom_style sphere
 atom_modify map array
 boundary f f f
+processors * * 1
 comm_modify vel yes
 newton on
 region box block {-0.01 * lx} {1.01 * lx} {-0.01 * ly} {1.01 * ly} {-0.01 * lz} {top}
