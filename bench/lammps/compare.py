@@ -207,6 +207,13 @@ def main():
     l_ke = float(rows[-1][1]) + float(rows[-1][2])
     l_contacts = float(rows[-1][3]) / 2.0  # contact/atom counts each ball-ball contact twice
     l_psps = steps * atoms / lt
+    # Per-rank pair time (min, avg, max): a rank with no balls means LAMMPS ran on fewer cores
+    # than it was given (before `processors * * 1` the ranks split the bed along gravity).
+    pair = re.search(r"^Pair\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", log, re.M)
+    balance = float(pair.group(1)) / float(pair.group(3)) if pair and float(pair.group(3)) > 0 else 1.0
+    if balance < 0.8:
+        print(f"warning: LAMMPS ranks unbalanced (pair time min/max {balance:.2f}); "
+              "its rate is not that of all its cores", file=sys.stderr)
 
     dump = open(os.path.join(args.workdir, "final.dump")).read().split("ITEM: ATOMS")[1]
     lballs = [tuple(float(v) for v in line.split()[1:5]) for line in dump.strip().split("\n")[1:]]
@@ -227,12 +234,14 @@ def main():
           f"{rel(m_contacts, l_contacts):12.3g}")
     mp, lp = m_por["mean_porosity"], l_por["mean_porosity"]
     print(f"{'mean porosity (5 sph.)':24}{mp:16.5f}{lp:16.5f}{abs(mp - lp):12.3g}")
+    print(f"LAMMPS rank balance (pair time min / max): {balance:.2f}")
     print(f"speed ratio MixDEM / LAMMPS: {m_psps / l_psps:.2f}")
     json.dump({"balls": len(balls), "cycles": args.cycles, "time_step_s": dt,
                "mixdem": {"particle_steps_per_s": m_psps, "kinetic_energy_j": m["kinetic_energy_j"],
                           "ball_contacts": m_contacts, "mean_porosity": mp},
                "lammps": {"particle_steps_per_s": l_psps, "kinetic_energy_j": l_ke,
-                          "ball_contacts": l_contacts, "mean_porosity": lp},
+                          "ball_contacts": l_contacts, "mean_porosity": lp,
+                          "rank_balance": balance},
                "ratio": m_psps / l_psps},
               open(os.path.join(args.workdir, "comparison.json"), "w"), indent=2)
 
