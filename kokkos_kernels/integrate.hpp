@@ -66,9 +66,12 @@ MIXDEM_HOST_DEVICE double contact_scaled(double rayleigh_scaled, double true_val
   return rayleigh_scaled < lifted ? rayleigh_scaled : lifted;
 }
 
+// sign(v) from two comparisons, not branches: a settling ball's velocity components change sign at
+// random, and as branches they cost three mispredictions per ball and cycle (cachegrind on the
+// model-3 bed, bench/README.md, "Fifth session").
 MIXDEM_HOST_DEVICE double damped(double force, double velocity, double alpha) {
-  const double sign = static_cast<double>(static_cast<int>(velocity > 0.0) -
-                                          static_cast<int>(velocity < 0.0));
+  const double sign =
+      static_cast<double>(static_cast<int>(velocity > 0.0) - static_cast<int>(velocity < 0.0));
   return force - alpha * std::fabs(force) * sign;
 }
 
