@@ -210,7 +210,9 @@ def main():
     # Per-rank pair time (min, avg, max): a rank with no balls means LAMMPS ran on fewer cores
     # than it was given (before `processors * * 1` the ranks split the bed along gravity).
     pair = re.search(r"^Pair\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", log, re.M)
-    balance = float(pair.group(1)) / float(pair.group(3)) if pair and float(pair.group(3)) > 0 else 1.0
+    balance = 1.0
+    if pair and float(pair.group(3)) > 0.0:
+        balance = float(pair.group(1)) / float(pair.group(3))
     if balance < 0.8:
         print(f"warning: LAMMPS ranks unbalanced (pair time min/max {balance:.2f}); "
               "its rate is not that of all its cores", file=sys.stderr)

@@ -38,16 +38,18 @@ using PairResultView = decltype(NeighborList::pair_result); // (pairs, kPairResu
 // paired, a band behind. Results then live for a band only and sit in a ring of slots indexed slot
 // & ring_mask, sized for the widest band of live pairs (the whole list when the bands are wide, as
 // before). Each pair and each ball is computed exactly as in two whole passes, so the results do
-// not change; only the order of the work does. Every stage costs two launches, i.e. two barriers of
-// the thread team, and a barrier costs a time slice whenever another process holds one of the
-// cores: on the loaded 2-core machine the 82839-ball model-3 bed in 11 stages ran at 0.7-1.2 M
-// particle-steps/s on 2 threads against 2.1-2.6 M in one stage (bench/README.md, "DEM cycle"). So
-// the cycle is staged only when the results of a whole pass would not stay in cache
-// (kStagedCycleBytes of slots, a 1e6-ball bed). A stage ends in a barrier at which every thread
-// waits for the slowest one's last chunk, so a stage holds kStageBallsPerThread balls per thread.
-// Resting 1e6-ball lattice (bench/README.md, "Fifth session"): 8192 balls per stage on 2
-// threads 7.9-8.1 M particle-steps/s, 32768 10.0-10.2 M; on 1 thread 8192 and 16384 run alike
-// (5.6-5.8 M), 32768 5 % slower (a longer ring of results).
+// not change; only the order of the work does.
+//
+// Every stage costs two launches, i.e. two barriers of the thread team, and a barrier costs a time
+// slice whenever another process holds one of the cores: on the loaded 2-core machine the
+// 82839-ball model-3 bed in 11 stages ran at 0.7-1.2 M particle-steps/s on 2 threads
+// against 2.1-2.6 M in one stage (bench/README.md, "DEM cycle"). So the cycle is staged only when
+// the results of a whole pass would not stay in cache (kStagedCycleBytes of slots, a 1e6-ball bed).
+//
+// A stage ends in a barrier at which every thread waits for the slowest one's last chunk, so a
+// stage holds kStageBallsPerThread balls per thread. Resting 1e6-ball lattice (bench/README.md,
+// "Fifth session"): 8192 balls per stage on 2 threads 7.9-8.1 M particle-steps/s, 32768 10.0-10.2
+// M; on 1 thread 8192 and 16384 run alike (5.6-5.8 M), 32768 5 % slower (a longer ring of results).
 constexpr int kStageBallsPerThread = 16384;
 inline int default_stage_balls() {
   const long balls = static_cast<long>(kStageBallsPerThread) * ExecSpace().concurrency();
