@@ -12,8 +12,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Square roots without the errno check: nothing here reads errno from a math function, and the
 # check is a compare and branch per square root in the contact laws (+3 % on the model-3 bed,
 # results bit-identical; bench/README.md, "Fifth session").
+# No trapping math either: the contact laws' selects may then evaluate both sides, so a batch of
+# contacts compiles to vector lanes (kokkos_kernels/contact/pair_lanes.hpp); no code here reads
+# floating-point exception flags, and values are unchanged. -fopenmp-simd honours that batch's
+# `omp simd` without the OpenMP runtime (a Serial-only Kokkos).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno> $<$<COMPILE_LANGUAGE:CXX>:-fno-trapping-math>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fopenmp-simd>)
 endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)

@@ -60,7 +60,10 @@ MIXDEM_HOST_DEVICE bool update_shear_force(math::Vec3& shear, const ContactKinem
   const double old_magnitude2 = math::norm2(shear);
   shear -= math::dot(shear, n) * n;
   const double projected2 = math::norm2(shear);
-  if (projected2 > 0.0) shear *= std::sqrt(old_magnitude2 / projected2);
+  // Selects rather than branches here and below, so that a batch of contacts runs as vector lanes
+  // (contact/pair_lanes.hpp); a factor of exactly 1 leaves the other contacts' values unchanged.
+  shear *=
+      projected2 > 0.0 ? std::sqrt(old_magnitude2 / (projected2 > 0.0 ? projected2 : 1.0)) : 1.0;
   // Cayley form of the turn by theta = spin.n dt: exactly orthogonal (|F^s| kept), second order
   // (it turns by 2 atan(theta / 2)), and no sin/cos per contact.
   const double half_turn = 0.5 * math::dot(k.spin, n) * k.dt;
@@ -71,11 +74,9 @@ MIXDEM_HOST_DEVICE bool update_shear_force(math::Vec3& shear, const ContactKinem
   shear -= (ks * k.dt) * shear_velocity;        // eq. (4.6), dU^s = V^s dt
   const double limit = friction * normal_force; // eq. (4.10)
   const double magnitude2 = math::norm2(shear);
-  if (magnitude2 > limit * limit) {
-    shear *= limit / std::sqrt(magnitude2); // eq. (4.11); magnitude2 > 0 here
-    return true;
-  }
-  return false;
+  const bool slides = magnitude2 > limit * limit;
+  shear *= slides ? limit / std::sqrt(slides ? magnitude2 : 1.0) : 1.0; // eq. (4.11)
+  return slides;
 }
 
 // Viscous dashpot force on b at critical ratio beta for stiffness k (c = 2 beta sqrt(m k)).
@@ -94,14 +95,18 @@ MIXDEM_HOST_DEVICE ContactForce frictional_contact_force(math::Vec3& shear,
                                                          double shear_damping) {
   const bool slides = update_shear_force(shear, k, ks, friction, fn);
   const double vn = math::dot(k.velocity, k.normal);
-  double fn_total = fn;
-  if (normal_damping > 0.0) fn_total -= 2.0 * normal_damping * std::sqrt(k.mass * kn_tangent) * vn;
+  const double fn_total =
+      normal_damping > 0.0 ? fn - 2.0 * normal_damping * std::sqrt(k.mass * kn_tangent) * vn : fn;
   ContactForce out;
   out.normal = fn_total;
   out.stiffness = kn_tangent + ks;
-  out.force = fn_total * k.normal + shear;
-  if (!slides && shear_damping > 0.0)
-    out.force += dashpot(k.velocity - vn * k.normal, shear_damping, k.mass, ks);
+  const math::Vec3 elastic = fn_total * k.normal + shear;
+  const math::Vec3 damped =
+      elastic + dashpot(k.velocity - vn * k.normal, shear_damping, k.mass, ks);
+  // `&`, not `&&`: both sides evaluated, no branch in a vector lane.
+  const bool shear_dashpot = !slides & (shear_damping > 0.0);
+  out.force = {shear_dashpot ? damped.x : elastic.x, shear_dashpot ? damped.y : elastic.y,
+               shear_dashpot ? damped.z : elastic.z};
   return out;
 }
 

@@ -14,6 +14,7 @@
 // bench/README.md, "DEM cycle"; against the gather of every pair from a slot: "Sixth session".
 #include "kokkos_kernels/ball_state.hpp"
 #include "kokkos_kernels/contact/contact_kinematics.hpp"
+#include "kokkos_kernels/contact/pair_lanes.hpp"
 #include "kokkos_kernels/contact/wall_contact.hpp"
 #include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/neighbor/pair_blocks.hpp"
@@ -31,6 +32,7 @@ using WallView = Kokkos::View<WallGeometry*, ExecSpace>;
 
 template <class Law> struct ForcePass {
   using PairTable = Kokkos::View<typename Law::Pair**, ExecSpace>;
+  using Lanes = PairLanes<Law::state_size>;
   PairTable ball_pairs; // (materials, materials)
   PairTable wall_pairs; // (walls, materials): the wall is entity a
 
@@ -46,10 +48,59 @@ template <class Law> struct ForcePass {
     const PairResultView result = list.pair_result;
     const PartialView partial = list.partial;
     const bool record = motion.record != 0;
+    const StateView state = list.state;
+    // Adds the collected lanes' results to the balls in collection order: ball a's partial row
+    // gathers its owned pairs in entry order, as the partners' rows and cross slots do.
+    const auto add_lanes = KOKKOS_LAMBDA(Lanes & L) {
+      evaluate_lanes<Law>(L, b, state, ball_table, dt);
+      for (int l = 0; l < L.count; ++l) {
+        const int i = L.a[l], j = L.b[l], e = L.entry[l];
+        const math::Vec3 force{L.fx[l], L.fy[l], L.fz[l]};
+        const math::Vec3 torque{L.tx[l], L.ty[l], L.tz[l]};
+        for (int s = 0; s < Law::state_size; ++s)
+          list.state(e, s) = L.state[s][l];
+        list.active(e) = 1;
+        if (record) list.normal_force(e) = L.normal[l];
+        // a receives -F, b +F, and each the moment -(r - U^n / 2) n x F of its own lever,
+        // eq. (4.4).
+        double* row_a = &partial(i, 0); // LayoutRight: a ball's fields are contiguous
+        for (int c = 0; c < 3; ++c) {
+          row_a[kForceX + c] -= force[c];
+          row_a[kMomentX + c] -= L.lever_a[l] * torque[c];
+        }
+        row_a[kPartialStiffness] += L.stiffness[l];
+        row_a[kPartialContacts] += 1.0;
+        if (record) {
+          const double magnitude = math::norm(force);
+          b.contact_force_sum(i) += magnitude;
+          if (magnitude > b.contact_force_max(i)) b.contact_force_max(i) = magnitude;
+        }
+        const int cross = list.cross_slot(e);
+        if (cross < 0) { // b is in this block: its partial sums, one cache line
+          double* row_b = &partial(j, 0);
+          for (int c = 0; c < 3; ++c) {
+            row_b[kForceX + c] += force[c];
+            row_b[kMomentX + c] -= L.lever_b[l] * torque[c];
+          }
+          row_b[kPartialStiffness] += L.stiffness[l];
+          row_b[kPartialContacts] += 1.0;
+        } else {
+          double* slot = &result(cross, 0);
+          for (int c = 0; c < 3; ++c) {
+            slot[kForceX + c] = force[c];
+            slot[kTorqueX + c] = torque[c];
+          }
+          slot[kHalfOverlap] = L.half_overlap[l];
+          slot[kStiffness] = L.stiffness[l];
+          list.pair_touching(cross) = 1;
+        }
+      }
+      L.count = 0;
+    };
     const auto pairs = KOKKOS_LAMBDA(int p) {
       const int begin = list.block_start(p), end = list.block_start(p + 1);
       for (int i = begin; i < end; ++i) {
-        double* row = &partial(i, 0); // LayoutRight: a ball's fields are contiguous
+        double* row = &partial(i, 0);
         for (int c = 0; c < kPartialFields; ++c)
           row[c] = 0.0;
         if (record) {
@@ -57,97 +108,38 @@ template <class Law> struct ForcePass {
           b.contact_force_max(i) = 0.0;
         }
       }
+      Lanes lanes;
       for (int i = begin; i < end; ++i) {
-        int e = list.first_owned(i);
-        const int last = list.offsets(i + 1);
-        if (e == last) continue;
-        const BallSample a = sample_ball(b, i);
-        // Ball i's partial sums so far (from owners earlier in the block), continued in registers.
-        double* row_a = &partial(i, 0);
-        math::Vec3 fa{row_a[kForceX], row_a[kForceX + 1], row_a[kForceX + 2]};
-        math::Vec3 ma{row_a[kMomentX], row_a[kMomentX + 1], row_a[kMomentX + 2]};
-        double stiffness_a = row_a[kPartialStiffness];
-        double touching_a = row_a[kPartialContacts];
-        double sum_a = 0.0, max_a = 0.0; // of the contacts i owns
-        for (; e < last; ++e) {
+        const math::Vec3 xa = load3(b.position, i);
+        const double ra = b.radius(i);
+        for (int e = list.first_owned(i); e < list.offsets(i + 1); ++e) {
           const int j = list.neighbors(e);
-          const int cross = list.cross_slot(e);
-          const math::Vec3 d = box.minimum_image(load3(b.position, j) - a.x);
+          const math::Vec3 d = box.minimum_image(load3(b.position, j) - xa);
           const double rb = b.radius(j);
           const double dist2 = math::norm2(d);
-          if (dist2 >= (a.radius + rb) * (a.radius + rb)) {
+          if (dist2 >= (ra + rb) * (ra + rb)) {
             if (list.active(e)) {
               for (int s = 0; s < Law::state_size; ++s)
                 list.state(e, s) = 0.0;
               list.active(e) = 0;
               list.normal_force(e) = 0.0;
             }
+            const int cross = list.cross_slot(e);
             if (cross >= 0) list.pair_touching(cross) = 0;
             continue;
           }
-          const math::Vec3 vb = load3(b.velocity, j);
-          const math::Vec3 wb = load3(b.angular_velocity, j);
-          const double mb = b.inertial_mass(j);
-          const double dist = std::sqrt(dist2);
-          ContactKinematics k;
-          k.overlap = a.radius + rb - dist; // eq. (4.1)
-          k.normal = d / dist;
-          const double lever_a = a.radius - 0.5 * k.overlap; // eq. (4.4)
-          const double lever_b = rb - 0.5 * k.overlap;
-          k.velocity = (vb + math::cross(wb, -lever_b * k.normal)) -
-                       (a.v + math::cross(a.w, lever_a * k.normal));
-          k.radius_a = a.radius;
-          k.radius_b = rb;
-          k.mass = a.inertial_mass * mb / (a.inertial_mass + mb);
-          k.dt = dt;
-          k.spin = 0.5 * (a.w + wb);
-          typename Law::State st = Law::load(&list.state(e, 0));
-          const ContactForce out = Law::update(st, k, ball_table(a.material, b.material(j)));
-          Law::store(st, &list.state(e, 0));
-          list.active(e) = 1;
-          if (record) list.normal_force(e) = out.normal;
-          // a receives -F, b +F, and each the moment -(r - U^n / 2) n x F of its own lever,
-          // eq. (4.4).
-          const math::Vec3 torque = math::cross(k.normal, out.force);
-          fa -= out.force;
-          ma -= lever_a * torque;
-          stiffness_a += out.stiffness;
-          touching_a += 1.0;
-          if (record) {
-            const double magnitude = math::norm(out.force);
-            sum_a += magnitude;
-            max_a = magnitude > max_a ? magnitude : max_a;
-          }
-          if (cross < 0) { // b is in this block: its partial sums, one cache line
-            double* row_b = &partial(j, 0);
-            for (int c = 0; c < 3; ++c) {
-              row_b[kForceX + c] += out.force[c];
-              row_b[kMomentX + c] -= lever_b * torque[c];
-            }
-            row_b[kPartialStiffness] += out.stiffness;
-            row_b[kPartialContacts] += 1.0;
-          } else {
-            double* slot = &result(cross, 0);
-            for (int c = 0; c < 3; ++c) {
-              slot[kForceX + c] = out.force[c];
-              slot[kTorqueX + c] = torque[c];
-            }
-            slot[kHalfOverlap] = 0.5 * k.overlap;
-            slot[kStiffness] = out.stiffness;
-            list.pair_touching(cross) = 1;
-          }
-        }
-        for (int c = 0; c < 3; ++c) {
-          row_a[kForceX + c] = fa[c];
-          row_a[kMomentX + c] = ma[c];
-        }
-        row_a[kPartialStiffness] = stiffness_a;
-        row_a[kPartialContacts] = touching_a;
-        if (record) {
-          b.contact_force_sum(i) = sum_a;
-          b.contact_force_max(i) = max_a;
+          const int l = lanes.count++;
+          lanes.a[l] = i;
+          lanes.b[l] = j;
+          lanes.entry[l] = e;
+          lanes.dx[l] = d.x;
+          lanes.dy[l] = d.y;
+          lanes.dz[l] = d.z;
+          lanes.dist2[l] = dist2;
+          if (lanes.count == kPairLanes) add_lanes(lanes);
         }
       }
+      if (lanes.count > 0) add_lanes(lanes);
     };
     const auto balls = KOKKOS_LAMBDA(int i, double& max_d2) {
       const BallSample self = sample_ball(b, i);
