@@ -84,10 +84,10 @@ struct WallGeometry {
   int material = 0;
 };
 
-MIXDEM_HOST_DEVICE math::Vec3 load3(const Vec3View& v, int i) {
+KOKKOS_FORCEINLINE_FUNCTION math::Vec3 load3(const Vec3View& v, int i) {
   return {v(i, 0), v(i, 1), v(i, 2)};
 }
-MIXDEM_HOST_DEVICE void store3(const Vec3View& v, int i, const math::Vec3& a) {
+KOKKOS_FORCEINLINE_FUNCTION void store3(const Vec3View& v, int i, const math::Vec3& a) {
   v(i, 0) = a.x;
   v(i, 1) = a.y;
   v(i, 2) = a.z;

@@ -11,6 +11,7 @@
 // kFaultFlag marks a ball whose position is not finite or which left the domain along a
 // non-periodic axis.
 #include "kokkos_kernels/ball_state.hpp"
+#include "kokkos_kernels/vector_lanes.hpp"
 
 namespace mixdem::dem {
 
@@ -63,13 +64,14 @@ constexpr double kContactInertiaFloor = 0.3;
 
 MIXDEM_HOST_DEVICE double contact_scaled(double rayleigh_scaled, double true_value,
                                          double stiffness, const MotionParams& p) {
-  if (!p.contact_inertia) return rayleigh_scaled;
-  if (!(stiffness > 0.0)) return true_value;
   const double m = kContactInertiaFactor * stiffness * p.dt * p.dt;
   const double floor = kContactInertiaFloor * true_value; // <= rayleigh_scaled
-  // Clamped as max then min (maxsd/minsd, no branch on the ball's contact state).
+  // Clamped as max then min, and the cases as selects: no branch on the ball's contact state,
+  // and a vector lane per ball (vector_lanes.hpp).
   const double lifted = floor > m ? floor : m;
-  return rayleigh_scaled < lifted ? rayleigh_scaled : lifted;
+  const double clamped = rayleigh_scaled < lifted ? rayleigh_scaled : lifted;
+  const double in_contact = stiffness > 0.0 ? clamped : true_value;
+  return p.contact_inertia ? in_contact : rayleigh_scaled;
 }
 
 // alpha |F| sign(v) as the sign bit of v copied onto alpha |F| and a mask for v = 0, not branches:
@@ -109,25 +111,74 @@ struct BallInertia {
 // Forced inline: as a call GCC made the ball pass build BallMotion, BallInertia and the force and
 // moment in memory for it (~50 instructions per ball); inlined +3 % (bench/README.md, "Seventh
 // session").
+// A fixed ball's velocity is selected back, not branched around, so that balls run as vector
+// lanes (force_pass.hpp); its update is computed and discarded.
 KOKKOS_FORCEINLINE_FUNCTION double advance_ball(BallMotion& s, const math::Vec3& f_contact,
                                                 const math::Vec3& moment, const BallInertia& b,
                                                 int fixity, const math::Vec3& x_build,
                                                 const MotionParams& p) {
-  if (!(fixity & FixedTranslation)) {
-    const math::Vec3 f = f_contact + weight_mass(b.mass, b.inertial_mass, p) * p.gravity;
-    const double inv_m = 1.0 / contact_scaled(b.inertial_mass, b.mass, b.contact_stiffness, p);
-    for (int k = 0; k < 3; ++k)
-      s.v[k] += damped(f[k], s.v[k], p.local_damping) * inv_m * p.dt;
+  const bool translates = !(fixity & FixedTranslation);
+  const math::Vec3 f = f_contact + weight_mass(b.mass, b.inertial_mass, p) * p.gravity;
+  const double inv_m = 1.0 / contact_scaled(b.inertial_mass, b.mass, b.contact_stiffness, p);
+  for (int k = 0; k < 3; ++k) {
+    const double v = s.v[k] + damped(f[k], s.v[k], p.local_damping) * inv_m * p.dt;
+    s.v[k] = translates ? v : s.v[k];
   }
   s.x += p.dt * s.v;
-  if (!(fixity & FixedRotation)) {
-    const double inv_i = 1.0 / contact_scaled(b.inertia, b.inertia * (b.mass / b.inertial_mass),
-                                              b.contact_stiffness * b.radius * b.radius, p);
-    for (int k = 0; k < 3; ++k)
-      s.w[k] += damped(moment[k], s.w[k], p.local_damping) * inv_i * p.dt;
+  const bool rotates = !(fixity & FixedRotation);
+  const double inv_i = 1.0 / contact_scaled(b.inertia, b.inertia * (b.mass / b.inertial_mass),
+                                            b.contact_stiffness * b.radius * b.radius, p);
+  for (int k = 0; k < 3; ++k) {
+    const double w = s.w[k] + damped(moment[k], s.w[k], p.local_damping) * inv_i * p.dt;
+    s.w[k] = rotates ? w : s.w[k];
   }
   const double d2 = math::norm2(s.x - x_build);
-  return ball_fault(s.x, p) || !(d2 == d2) ? kFaultFlag : d2;
+  return ball_fault(s.x, p) | !(d2 == d2) ? kFaultFlag : d2;
 }
+
+// The law of motion for a run of consecutive balls as vector lanes (vector_lanes.hpp): the ball
+// pass (contact/force_pass.hpp) leaves each ball's contact force, moment and stiffness sum here,
+// AdvanceLanes advances them all and leaves each displacement measure in d2.
+struct BallLanes {
+  double fx[kLanes], fy[kLanes], fz[kLanes], mx[kLanes], my[kLanes], mz[kLanes];
+  double stiffness[kLanes], d2[kLanes];
+  KOKKOS_INLINE_FUNCTION void set(int l, const math::Vec3& f, const math::Vec3& m, double k) {
+    fx[l] = f.x;
+    fy[l] = f.y;
+    fz[l] = f.z;
+    mx[l] = m.x;
+    my[l] = m.y;
+    mz[l] = m.z;
+    stiffness[l] = k;
+  }
+};
+
+struct AdvanceLanes {
+  BallLanes& lanes;
+  int begin, count; // balls begin .. begin + count - 1
+  const BallViews& balls;
+  const BallMotionViews& next;
+  const MotionParams& motion;
+  KOKKOS_FORCEINLINE_FUNCTION void operator()() const {
+    // Local copies, so the stores cannot alias the Views' pointers (pair_lanes.hpp).
+    const BallViews b = balls;
+    const BallMotionViews to = next;
+    const MotionParams p = motion;
+    BallLanes& L = lanes;
+    const int n = count, first = begin;
+    MIXDEM_SIMD_LOOP
+    for (int l = 0; l < n; ++l) {
+      const int i = first + l;
+      BallMotion s{load3(b.position, i), load3(b.velocity, i), load3(b.angular_velocity, i)};
+      const BallInertia inertia{b.mass(i), b.inertial_mass(i), b.inertia(i), b.radius(i),
+                                L.stiffness[l]};
+      L.d2[l] = advance_ball(s, {L.fx[l], L.fy[l], L.fz[l]}, {L.mx[l], L.my[l], L.mz[l]}, inertia,
+                             b.fixity(i), load3(b.position_at_build, i), p);
+      store3(to.position, i, s.x);
+      store3(to.velocity, i, s.v);
+      store3(to.angular_velocity, i, s.w);
+    }
+  }
+};
 
 } // namespace mixdem::dem

@@ -136,98 +136,105 @@ template <class Law> struct ForcePass {
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;
           lanes.dist2[l] = dist2;
-          if (lanes.count == kPairLanes) add_lanes(lanes);
+          if (lanes.count == kLanes) add_lanes(lanes);
         }
       }
       if (lanes.count > 0) add_lanes(lanes);
     };
-    const auto balls = KOKKOS_LAMBDA(int i, double& max_d2) {
-      const BallSample self = sample_ball(b, i);
-      const double* row = &partial(i, 0);
-      math::Vec3 f{row[kForceX], row[kForceX + 1], row[kForceX + 2]};
-      math::Vec3 m{row[kMomentX], row[kMomentX + 1], row[kMomentX + 2]};
-      double stiffness = row[kPartialStiffness];
-      int contacts = static_cast<int>(row[kPartialContacts]);
-      // The contact statistics of the pairs this ball owns, to which its walls add.
-      double force_sum = record ? b.contact_force_sum(i) : 0.0;
-      double force_max = record ? b.contact_force_max(i) : 0.0;
-      // Pairs owned in another block, in segment (tag) order; this ball is their b.
-      for (int r = list.incoming_offsets(i); r < list.incoming_offsets(i + 1); ++r) {
-        if (!list.pair_touching(r)) continue;
-        const double* slot = &result(r, 0);
-        f += math::Vec3{slot[kForceX], slot[kForceX + 1], slot[kForceX + 2]};
-        m -= (self.radius - slot[kHalfOverlap]) *
-             math::Vec3{slot[kTorqueX], slot[kTorqueX + 1], slot[kTorqueX + 2]};
-        stiffness += slot[kStiffness];
-        ++contacts;
-      }
-      const unsigned candidates =
-          wall_count > 0 ? static_cast<unsigned>(list.wall_candidates(i)) : 0u;
-      // Most balls of a box have no candidate wall and skip the loop.
-      const int walls_to_test = candidates != 0u || wall_count > kMaskedWalls ? wall_count : 0;
-      for (int w = 0; w < walls_to_test; ++w) {
-        if (!wall_candidate(candidates, w)) continue; // no contact before the next build
-        const WallGeometry& g = walls(w);
-        const WallTouch touch = wall_touch(g, self.x, self.radius);
-        double* st_row = &wc.state(i, w * Law::state_size);
-        if (!touch.touching) {
-          if (wc.active(i, w)) {
-            for (int s = 0; s < Law::state_size; ++s)
-              st_row[s] = 0.0;
-            for (int s = 0; s < 3; ++s)
-              wc.force(i, 3 * w + s) = 0.0;
-            wc.active(i, w) = 0;
+    const int n = b.size();
+    const auto balls = KOKKOS_LAMBDA(int chunk, double& max_d2) {
+      const int begin = chunk * kLanes;
+      const int count = n - begin < kLanes ? n - begin : kLanes;
+      BallLanes lanes;
+      for (int l = 0; l < count; ++l) {
+        const int i = begin + l;
+        const double radius = b.radius(i);
+        const double* row = &partial(i, 0);
+        math::Vec3 f{row[kForceX], row[kForceX + 1], row[kForceX + 2]};
+        math::Vec3 m{row[kMomentX], row[kMomentX + 1], row[kMomentX + 2]};
+        double stiffness = row[kPartialStiffness];
+        int contacts = static_cast<int>(row[kPartialContacts]);
+        // The contact statistics of the pairs this ball owns, to which its walls add.
+        double force_sum = record ? b.contact_force_sum(i) : 0.0;
+        double force_max = record ? b.contact_force_max(i) : 0.0;
+        // Pairs owned in another block, in segment (tag) order; this ball is their b.
+        for (int r = list.incoming_offsets(i); r < list.incoming_offsets(i + 1); ++r) {
+          if (!list.pair_touching(r)) continue;
+          const double* slot = &result(r, 0);
+          f += math::Vec3{slot[kForceX], slot[kForceX + 1], slot[kForceX + 2]};
+          m -= (radius - slot[kHalfOverlap]) *
+               math::Vec3{slot[kTorqueX], slot[kTorqueX + 1], slot[kTorqueX + 2]};
+          stiffness += slot[kStiffness];
+          ++contacts;
+        }
+        const unsigned candidates =
+            wall_count > 0 ? static_cast<unsigned>(list.wall_candidates(i)) : 0u;
+        // Most balls of a box have no candidate wall and skip the loop.
+        const int walls_to_test = candidates != 0u || wall_count > kMaskedWalls ? wall_count : 0;
+        for (int w = 0; w < walls_to_test; ++w) {
+          if (!wall_candidate(candidates, w)) continue; // no contact before the next build
+          const BallSample self = sample_ball(b, i);
+          const WallGeometry& g = walls(w);
+          const WallTouch touch = wall_touch(g, self.x, self.radius);
+          double* st_row = &wc.state(i, w * Law::state_size);
+          if (!touch.touching) {
+            if (wc.active(i, w)) {
+              for (int s = 0; s < Law::state_size; ++s)
+                st_row[s] = 0.0;
+              for (int s = 0; s < 3; ++s)
+                wc.force(i, 3 * w + s) = 0.0;
+              wc.active(i, w) = 0;
+            }
+            continue;
           }
-          continue;
+          ContactKinematics k;
+          k.overlap = touch.overlap; // eq. (4.1), ball-wall
+          k.normal = touch.normal;
+          const double lever = self.radius - 0.5 * k.overlap;
+          k.velocity = (self.v + math::cross(self.w, -lever * k.normal)) - g.velocity;
+          k.radius_a = self.radius;
+          k.radius_b = self.radius;
+          k.mass = self.inertial_mass;
+          k.dt = dt;
+          k.spin = 0.5 * self.w; // the wall does not spin
+          typename Law::State st = Law::load(st_row);
+          const ContactForce out = Law::update(st, k, wall_table(w, self.material));
+          Law::store(st, st_row);
+          wc.active(i, w) = 1;
+          for (int s = 0; s < 3; ++s)
+            wc.force(i, 3 * w + s) = out.force[s];
+          f += out.force;
+          m += math::cross(-lever * k.normal, out.force);
+          stiffness += out.stiffness;
+          ++contacts;
+          if (record) {
+            const double magnitude = math::norm(out.force);
+            force_sum += magnitude;
+            force_max = magnitude > force_max ? magnitude : force_max;
+          }
         }
-        ContactKinematics k;
-        k.overlap = touch.overlap; // eq. (4.1), ball-wall
-        k.normal = touch.normal;
-        const double lever = self.radius - 0.5 * k.overlap;
-        k.velocity = (self.v + math::cross(self.w, -lever * k.normal)) - g.velocity;
-        k.radius_a = self.radius;
-        k.radius_b = self.radius;
-        k.mass = self.inertial_mass;
-        k.dt = dt;
-        k.spin = 0.5 * self.w; // the wall does not spin
-        typename Law::State st = Law::load(st_row);
-        const ContactForce out = Law::update(st, k, wall_table(w, self.material));
-        Law::store(st, st_row);
-        wc.active(i, w) = 1;
-        for (int s = 0; s < 3; ++s)
-          wc.force(i, 3 * w + s) = out.force[s];
-        f += out.force;
-        m += math::cross(-lever * k.normal, out.force);
-        stiffness += out.stiffness;
-        ++contacts;
         if (record) {
-          const double magnitude = math::norm(out.force);
-          force_sum += magnitude;
-          force_max = magnitude > force_max ? magnitude : force_max;
+          store3(b.force, i, f);
+          store3(b.moment, i, m);
+          b.contact_force_sum(i) = force_sum;
+          b.contact_force_max(i) = force_max;
+          b.contact_count(i) = contacts;
         }
+        lanes.set(l, f, m, stiffness);
       }
-      if (record) {
-        store3(b.force, i, f);
-        store3(b.moment, i, m);
-        b.contact_force_sum(i) = force_sum;
-        b.contact_force_max(i) = force_max;
-        b.contact_count(i) = contacts;
-      }
-      BallMotion s{self.x, self.v, self.w};
-      const BallInertia inertia{b.mass(i), self.inertial_mass, b.inertia(i), self.radius,
-                                stiffness};
-      const double d2 =
-          advance_ball(s, f, m, inertia, b.fixity(i), load3(b.position_at_build, i), motion);
-      store3(next.position, i, s.x);
-      store3(next.velocity, i, s.v);
-      store3(next.angular_velocity, i, s.w);
-      max_d2 = d2 > max_d2 ? d2 : max_d2;
+      AdvanceLanes body{lanes, begin, count, b, next, motion};
+      run_lanes(body);
+      for (int l = 0; l < count; ++l)
+        max_d2 = lanes.d2[l] > max_d2 ? lanes.d2[l] : max_d2;
     };
     Kokkos::parallel_for("mixdem::ForcePass::pairs",
                          DynamicRange(0, list.blocks, Kokkos::ChunkSize(1)), pairs);
-    Kokkos::parallel_reduce("mixdem::ForcePass::run",
-                            DynamicRange(0, b.size(), Kokkos::ChunkSize(kDynamicChunk)), balls,
-                            Kokkos::Max<double>(worst));
+    const int chunks = (n + kLanes - 1) / kLanes;
+    Kokkos::parallel_reduce(
+        "mixdem::ForcePass::run",
+        DynamicRange(0, chunks,
+                     Kokkos::ChunkSize(kDynamicChunk / kLanes > 1 ? kDynamicChunk / kLanes : 1)),
+        balls, Kokkos::Max<double>(worst));
     return worst;
   }
 };

@@ -171,7 +171,7 @@ template <class Law> void expect_lanes_equal_one_by_one(const Evaluate& evaluate
   static_assert(Law::state_size == 3, "the lanes here carry a shear-force history");
   for (unsigned seed : {1u, 2u, 3u}) {
     const Bed bed = make_bed(seed);
-    ASSERT_LE(bed.pairs.size(), static_cast<std::size_t>(kPairLanes));
+    ASSERT_LE(bed.pairs.size(), static_cast<std::size_t>(kLanes));
     const Table<Law> table = pair_table<Law>();
     const std::vector<Expected> want = one_by_one<Law>(bed, table);
     StateView state;
@@ -213,16 +213,22 @@ TEST(PairLanes, LinearBatchEqualsContactByContact) {
   expect_lanes_equal_one_by_one<LinearLaw>(evaluate_dispatched<LinearLaw>);
 }
 
-#if defined(MIXDEM_PAIR_LANES_HOST) && defined(__x86_64__) && defined(__GNUC__)
+#if defined(MIXDEM_AVX2_LANES)
+using HertzLanes = EvaluateLanes<HertzMindlinLaw, Lanes, Table<HertzMindlinLaw>>;
+
 TEST(PairLanes, BaselineAndAvx2VariantsEqualContactByContact) {
   expect_lanes_equal_one_by_one<HertzMindlinLaw>(
       [](Lanes& L, const BallViews& b, const StateView& s) {
-        evaluate_lanes_baseline<HertzMindlinLaw>(L, b, s, pair_table<HertzMindlinLaw>(), kDt);
+        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>();
+        HertzLanes body{L, b, s, table, kDt};
+        run_lanes_baseline(body);
       });
   if (!cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2; the baseline variant was checked";
   expect_lanes_equal_one_by_one<HertzMindlinLaw>(
       [](Lanes& L, const BallViews& b, const StateView& s) {
-        evaluate_lanes_avx2<HertzMindlinLaw>(L, b, s, pair_table<HertzMindlinLaw>(), kDt);
+        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>();
+        HertzLanes body{L, b, s, table, kDt};
+        run_lanes_avx2(body);
       });
 }
 #endif

@@ -1,0 +1,57 @@
+#pragma once
+// Loops over independent lanes that the compiler turns into vector instructions: the cycle's
+// contact batches (contact/pair_lanes.hpp) and its law of motion (contact/force_pass.hpp).
+//
+// run_lanes(body) calls body(); on x86-64 hosts through one of two copies of it, compiled for the
+// baseline ISA (2 doubles per vector) and for AVX2 (4), picked once from the CPU. AVX2 without
+// FMA: both copies round every operation alike, so results do not depend on the CPU. On a device
+// (CUDA, HIP, SYCL) each thread runs one lane at a time and the body is called directly.
+#include <Kokkos_Core.hpp>
+
+namespace mixdem::dem {
+
+#if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
+constexpr bool kHostLanes = false;
+#else
+constexpr bool kHostLanes = true;
+#if defined(__x86_64__) && defined(__GNUC__)
+#define MIXDEM_AVX2_LANES 1
+#endif
+#endif
+
+// Lanes per batch: on the host a few balls' worth, so a batch's scratch stays in L1.
+constexpr int kLanes = kHostLanes ? 64 : 1;
+
+// `omp simd` (honoured through -fopenmp-simd without the OpenMP runtime): the lanes of a loop
+// are independent, so the vectorizer need not prove that stores miss later lanes' loads.
+#if defined(_OPENMP) || defined(__GNUC__)
+#define MIXDEM_SIMD_LOOP _Pragma("omp simd")
+#else
+#define MIXDEM_SIMD_LOOP
+#endif
+
+#if defined(MIXDEM_AVX2_LANES)
+inline bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+template <class Body> __attribute__((target("avx2"), noinline)) void run_lanes_avx2(Body& body) {
+  body();
+}
+template <class Body> __attribute__((noinline)) void run_lanes_baseline(Body& body) {
+  body();
+}
+#endif
+
+template <class Body> KOKKOS_INLINE_FUNCTION void run_lanes(Body& body) {
+#if defined(MIXDEM_AVX2_LANES)
+  if (cpu_has_avx2())
+    run_lanes_avx2(body);
+  else
+    run_lanes_baseline(body);
+#else
+  body();
+#endif
+}
+
+} // namespace mixdem::dem
