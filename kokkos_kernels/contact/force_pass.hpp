@@ -30,6 +30,8 @@ struct WallContacts {
 
 using WallView = Kokkos::View<WallGeometry*, ExecSpace>;
 
+constexpr int kPrefetchBalls = 8;
+
 template <class Law> struct ForcePass {
   using PairTable = Kokkos::View<typename Law::Pair**, ExecSpace>;
   using Lanes = PairLanes<Law::state_size>;
@@ -52,6 +54,12 @@ template <class Law> struct ForcePass {
     // Adds the collected lanes' results to the balls in collection order: ball a's partial row
     // gathers its owned pairs in entry order, as the partners' rows and cross slots do.
     const auto add_lanes = KOKKOS_LAMBDA(Lanes & L) {
+      // The partners' partial rows (or cross slots) were the walk's largest stall: ask for them
+      // now, so they arrive while the lanes are evaluated.
+      for (int l = 0; l < L.count; ++l) {
+        const int cross = list.cross_slot(L.entry[l]);
+        prefetch_for_write(cross < 0 ? &partial(L.b[l], 0) : &result(cross, 0));
+      }
       evaluate_lanes<Law>(L, b, state, ball_table, dt);
       for (int l = 0; l < L.count; ++l) {
         const int i = L.a[l], j = L.b[l], e = L.entry[l];
@@ -110,6 +118,11 @@ template <class Law> struct ForcePass {
       }
       Lanes lanes;
       for (int i = begin; i < end; ++i) {
+        if (i + kPrefetchBalls < end) {
+          const int ahead = i + kPrefetchBalls;
+          for (int e = list.first_owned(ahead); e < list.offsets(ahead + 1); ++e)
+            prefetch_for_read(&b.position(list.neighbors(e), 0));
+        }
         const math::Vec3 xa = load3(b.position, i);
         const double ra = b.radius(i);
         for (int e = list.first_owned(i); e < list.offsets(i + 1); ++e) {

@@ -102,13 +102,14 @@ struct Expected {
 
 // Contact by contact, from the definitions (host copies of the balls).
 template <class Law> std::vector<Expected> one_by_one(const Bed& bed, const Table<Law>& table) {
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.position);
-  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.velocity);
-  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.angular_velocity);
-  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.radius);
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.inertial_mass);
-  auto mat = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.material);
-  auto params = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), table);
+  auto host = [](const auto& view) {
+    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
+  };
+  const BallViews& b = bed.balls;
+  auto x = host(b.position), v = host(b.velocity), w = host(b.angular_velocity);
+  auto r = host(b.radius), m = host(b.inertial_mass);
+  auto mat = host(b.material);
+  auto params = host(table);
   auto vec = [](const auto& view, int i) { return math::Vec3{view(i, 0), view(i, 1), view(i, 2)}; };
   std::vector<Expected> out;
   for (std::size_t c = 0; c < bed.pairs.size(); ++c) {
