@@ -1,0 +1,141 @@
+// Contacts per second of the pair pass's lane loop (kokkos_kernels/contact/pair_lanes.hpp) for
+// each compiled variant of it, on one core: a batch of 64 Hertz-Mindlin contacts between balls
+// of 2-12 mm radius, overlaps 1e-7 to 1e-4 m, random velocities, spins and shear histories (some
+// sliding), the balls' data in L1. The baseline variant runs one contact at a time (GCC does not
+// vectorize its gathers without AVX2); the ratio of the two is what AVX2 lanes buy before memory
+// enters. 2026-12-17, this 2-core Zen 2 VM: baseline 28.9 M contacts/s, AVX2 42.0 M (1.46x;
+// bench/README.md, "Eighth session").
+//
+//   build/release/bench/lanes_bench
+#if defined(MIXDEM_WITH_DEM)
+#include "bench/bench_context.hpp"
+#include "kokkos_kernels/contact/hertz_mindlin_law.hpp"
+#include "kokkos_kernels/contact/pair_lanes.hpp"
+
+#include <Kokkos_Core.hpp>
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+namespace mixdem::dem {
+namespace {
+
+using Lanes = PairLanes<HertzMindlinLaw::state_size>;
+using Table = Kokkos::View<HertzMindlinLaw::Pair**, ExecSpace>;
+
+struct Batch {
+  BallViews balls;
+  StateView state;
+  Table table;
+  Lanes lanes;
+};
+
+// kLanes + 1 balls on a line, each touching the next.
+Batch make_batch() {
+  Batch batch;
+  const int balls = kLanes + 1;
+  batch.balls = allocate_balls(balls);
+  batch.state = StateView("lanes_bench::state", kLanes, HertzMindlinLaw::state_size);
+  auto x = Kokkos::create_mirror_view(batch.balls.position);
+  auto v = Kokkos::create_mirror_view(batch.balls.velocity);
+  auto w = Kokkos::create_mirror_view(batch.balls.angular_velocity);
+  auto radius = Kokkos::create_mirror_view(batch.balls.radius);
+  auto mass = Kokkos::create_mirror_view(batch.balls.inertial_mass);
+  auto state = Kokkos::create_mirror_view(batch.state);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double along = 0.0;
+  for (int i = 0; i < balls; ++i) {
+    radius(i) = 0.007 + 0.005 * unit(gen);
+    if (i > 0) along += radius(i - 1) + radius(i) - std::pow(10.0, -5.5 + 1.5 * unit(gen));
+    x(i, 0) = along;
+    x(i, 1) = 1e-6 * unit(gen);
+    x(i, 2) = 1e-6 * unit(gen);
+    for (int k = 0; k < 3; ++k) {
+      v(i, k) = 0.05 * unit(gen);
+      w(i, k) = 20.0 * unit(gen);
+    }
+    mass(i) = 2650.0 * 4.18879 * radius(i) * radius(i) * radius(i);
+  }
+  for (int l = 0; l < kLanes; ++l) {
+    for (int s = 0; s < HertzMindlinLaw::state_size; ++s)
+      state(l, s) = 0.3 * unit(gen);
+    const int a = l, b = l + 1;
+    batch.lanes.a[l] = a;
+    batch.lanes.b[l] = b;
+    batch.lanes.entry[l] = l;
+    batch.lanes.dx[l] = x(b, 0) - x(a, 0);
+    batch.lanes.dy[l] = x(b, 1) - x(a, 1);
+    batch.lanes.dz[l] = x(b, 2) - x(a, 2);
+    batch.lanes.dist2[l] = batch.lanes.dx[l] * batch.lanes.dx[l] +
+                           batch.lanes.dy[l] * batch.lanes.dy[l] +
+                           batch.lanes.dz[l] * batch.lanes.dz[l];
+  }
+  batch.lanes.count = kLanes;
+  Kokkos::deep_copy(batch.balls.position, x);
+  Kokkos::deep_copy(batch.balls.velocity, v);
+  Kokkos::deep_copy(batch.balls.angular_velocity, w);
+  Kokkos::deep_copy(batch.balls.radius, radius);
+  Kokkos::deep_copy(batch.balls.inertial_mass, mass);
+  Kokkos::deep_copy(batch.state, state);
+  MaterialParams m;
+  m.young_modulus = 30e9;
+  m.poisson_ratio = 0.25;
+  m.shear_modulus = 30e9 / 2.5;
+  m.friction = 0.5;
+  batch.table = Table("lanes_bench::table", 1, 1);
+  auto table = Kokkos::create_mirror_view(batch.table);
+  table(0, 0) = HertzMindlinLaw::pair(m, m, false);
+  Kokkos::deep_copy(batch.table, table);
+  return batch;
+}
+
+template <class Run> void run_batches(benchmark::State& st, const Run& run) {
+  Batch batch = make_batch();
+  EvaluateLanes<HertzMindlinLaw, Lanes, Table> body{batch.lanes, batch.balls, batch.state,
+                                                    batch.table, 1e-6};
+  for (auto _ : st) {
+    run(body);
+    benchmark::DoNotOptimize(batch.lanes.fx);
+  }
+  st.counters["contacts_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()) * kLanes,
+                                                     benchmark::Counter::kIsRate);
+}
+
+#if defined(MIXDEM_AVX2_LANES)
+void BM_ContactLanesBaseline(benchmark::State& st) {
+  run_batches(st, [](auto& body) { run_lanes_baseline(body); });
+}
+BENCHMARK(BM_ContactLanesBaseline);
+
+void BM_ContactLanesAvx2(benchmark::State& st) {
+  if (!cpu_has_avx2()) {
+    st.SkipWithError("this CPU has no AVX2");
+    return;
+  }
+  run_batches(st, [](auto& body) { run_lanes_avx2(body); });
+}
+BENCHMARK(BM_ContactLanesAvx2);
+#else
+void BM_ContactLanes(benchmark::State& st) {
+  run_batches(st, [](auto& body) { run_lanes(body); });
+}
+BENCHMARK(BM_ContactLanes);
+#endif
+
+} // namespace
+} // namespace mixdem::dem
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  mixdem::bench::add_kokkos_context();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+#else
+#include <benchmark/benchmark.h>
+BENCHMARK_MAIN();
+#endif
