@@ -81,11 +81,8 @@ void Engine::rebuild() {
   Kokkos::deep_copy(finest.levels, plan.levels.front());
   finest.geometry = plan.geometry;
   const GridLevel& g0 = plan.levels.front();
-  if (!std::equal(g0.cells, g0.cells + 3, cell_rank_cells)) {
-    cell_rank = morton_cell_rank(g0);
-    std::copy(g0.cells, g0.cells + 3, cell_rank_cells);
-  }
-  const IndexView old_of_new = spatial_order(finest, cell_rank, balls);
+  const IndexView old_of_new =
+      spatial_order(finest, g0.cells[0] * g0.cells[1] * g0.cells[2], balls);
   const IndexView old_tag = balls.tag;
   BallViews b = balls;
   b.position = permuted(balls.position, old_of_new);

@@ -39,8 +39,6 @@ struct Engine {
   WallView walls;
   std::vector<math::Vec3> wall_points_at_build; // where the walls were at the last build
   LevelPlan plan;
-  IndexView cell_rank;                // Morton rank of the finest level's cells (spatial_order.hpp)
-  int cell_rank_cells[3] = {0, 0, 0}; // the grid cell_rank was made for
   NeighborBuilder builder;
   PeriodicBox box;
   MotionParams motion;

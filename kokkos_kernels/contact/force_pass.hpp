@@ -1,11 +1,13 @@
 #pragma once
 // One cycle of seed 4.2 in two passes. The pair pass evaluates each ball-ball contact once, by the
-// ball owning it (the lower tag, entity a), block by block (neighbor/pair_blocks.hpp): it fills
-// ContactKinematics, lets the Law update that contact's history, and adds force, moment,
-// stiffness and contact count to both balls (the sum and max of |F| to the owner only), or for a
-// pair crossing into another block to its owner and to the pair's cross slot. The ball pass then
-// has each ball add its cross slots and its walls (in fixed orders: no atomics, the same sums for
-// any schedule) and apply the law of motion to itself. Positions and velocities are read from the
+// ball owning it (the lower tag, entity a), block by block (neighbor/pair_blocks.hpp): the walk
+// collects touching pairs into lanes (pair_lanes.hpp), which fill ContactKinematics and let the
+// Law update each contact's history as vector lanes, then adds force, moment, stiffness and
+// contact count to both balls in collection order (the sum and max of |F| to the owner only), or
+// for a pair crossing into another block to its owner and to the pair's cross slot. The ball pass
+// then has each ball add its cross slots and its walls (in fixed orders: no atomics, the same
+// sums for any schedule), and advances runs of kLanes consecutive balls as lanes
+// (integrate.hpp, AdvanceLanes). Positions and velocities are read from the
 // current buffers and written to `next`, so every ball sees its neighbours at the same time level
 // (a Jacobi sweep). The loops know nothing of the law's algebra; a law is any type with Pair,
 // State, state_size, load/store and update (see linear_law.hpp).
@@ -30,6 +32,8 @@ struct WallContacts {
 
 using WallView = Kokkos::View<WallGeometry*, ExecSpace>;
 
+// The walk asks for the positions of the partners of the ball this many ahead (8 and 16 measured
+// alike; bench/README.md, "Eighth session").
 constexpr int kPrefetchBalls = 8;
 
 template <class Law> struct ForcePass {
