@@ -28,6 +28,16 @@ inline void add_kokkos_context() {
                               std::to_string(Kokkos::DefaultExecutionSpace().concurrency()));
   benchmark::AddCustomContext("kokkos_version", std::to_string(KOKKOS_VERSION));
 }
+
+// The rest of a Kokkos benchmark program's main, once Kokkos is up: parse the Google Benchmark
+// flags, record the context, run.
+inline int run_kokkos_benchmarks(int& argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  add_kokkos_context();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
 #endif
 
 } // namespace mixdem::bench

@@ -200,11 +200,7 @@ int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   Kokkos::Tools::Experimental::set_begin_parallel_reduce_callback(mixdem::dem::begin_reduce);
   Kokkos::Tools::Experimental::set_end_parallel_reduce_callback(mixdem::dem::end_reduce);
-  benchmark::Initialize(&argc, argv);
-  mixdem::bench::add_kokkos_context();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
 }
 #else
 #include <benchmark/benchmark.h>

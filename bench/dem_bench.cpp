@@ -420,11 +420,7 @@ BENCHMARK(BM_AccumulateHalfListScatterView)->UseManualTime()->Unit(benchmark::kM
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   if (const char* path = std::getenv("MIXDEM_BENCH_SETTLE")) return mixdem::dem::settle(path);
-  benchmark::Initialize(&argc, argv);
-  mixdem::bench::add_kokkos_context();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
 }
 #else
 #include <benchmark/benchmark.h>

@@ -129,11 +129,7 @@ BENCHMARK(BM_ContactLanes);
 
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  mixdem::bench::add_kokkos_context();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
 }
 #else
 #include <benchmark/benchmark.h>

@@ -30,18 +30,11 @@ constexpr int kLanes = kHostLanes ? 64 : 1;
 #define MIXDEM_SIMD_LOOP
 #endif
 
-// Asks for the cache line at p ahead of a load from it, or a store to it (host GCC/Clang;
-// nothing elsewhere).
-KOKKOS_FORCEINLINE_FUNCTION void prefetch_for_read(const void* p) {
+// Asks for the cache line at p ahead of a load from it (ForWrite 0) or a store to it (1); host
+// GCC/Clang only, nothing elsewhere.
+template <int ForWrite> KOKKOS_FORCEINLINE_FUNCTION void prefetch(const void* p) {
 #if defined(__GNUC__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
-  if constexpr (kHostLanes) __builtin_prefetch(p, 0, 3);
-#else
-  (void)p;
-#endif
-}
-KOKKOS_FORCEINLINE_FUNCTION void prefetch_for_write(const void* p) {
-#if defined(__GNUC__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
-  if constexpr (kHostLanes) __builtin_prefetch(p, 1, 3);
+  if constexpr (kHostLanes) __builtin_prefetch(p, ForWrite, 3);
 #else
   (void)p;
 #endif

@@ -62,7 +62,7 @@ template <class Law> struct ForcePass {
       // now, so they arrive while the lanes are evaluated.
       for (int l = 0; l < L.count; ++l) {
         const int cross = list.cross_slot(L.entry[l]);
-        prefetch_for_write(cross < 0 ? &partial(L.b[l], 0) : &result(cross, 0));
+        prefetch<1>(cross < 0 ? &partial(L.b[l], 0) : &result(cross, 0));
       }
       evaluate_lanes<Law>(L, b, state, ball_table, dt);
       for (int l = 0; l < L.count; ++l) {
@@ -125,7 +125,7 @@ template <class Law> struct ForcePass {
         if (i + kPrefetchBalls < end) {
           const int ahead = i + kPrefetchBalls;
           for (int e = list.first_owned(ahead); e < list.offsets(ahead + 1); ++e)
-            prefetch_for_read(&b.position(list.neighbors(e), 0));
+            prefetch<0>(&b.position(list.neighbors(e), 0));
         }
         const math::Vec3 xa = load3(b.position, i);
         const double ra = b.radius(i);
