@@ -60,10 +60,8 @@ template <class Law> struct ForcePass {
     const auto add_lanes = KOKKOS_LAMBDA(Lanes & L) {
       // The partners' partial rows (or cross slots) were the walk's largest stall: ask for them
       // now, so they arrive while the lanes are evaluated.
-      for (int l = 0; l < L.count; ++l) {
-        const int cross = list.cross_slot(L.entry[l]);
-        prefetch<1>(cross < 0 ? &partial(L.b[l], 0) : &result(cross, 0));
-      }
+      for (int l = 0; l < L.count; ++l)
+        prefetch<1>(L.cross[l] < 0 ? &partial(L.b[l], 0) : &result(L.cross[l], 0));
       evaluate_lanes<Law>(L, b, state, ball_table, dt);
       for (int l = 0; l < L.count; ++l) {
         const int i = L.a[l], j = L.b[l], e = L.entry[l];
@@ -87,7 +85,7 @@ template <class Law> struct ForcePass {
           b.contact_force_sum(i) += magnitude;
           if (magnitude > b.contact_force_max(i)) b.contact_force_max(i) = magnitude;
         }
-        const int cross = list.cross_slot(e);
+        const int cross = L.cross[l];
         if (cross < 0) { // b is in this block: its partial sums, one cache line
           double* row_b = &partial(j, 0);
           for (int c = 0; c < 3; ++c) {
@@ -149,6 +147,7 @@ template <class Law> struct ForcePass {
           lanes.a[l] = i;
           lanes.b[l] = j;
           lanes.entry[l] = e;
+          lanes.cross[l] = list.cross_slot(e);
           lanes.dx[l] = d.x;
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;

@@ -19,7 +19,7 @@ namespace mixdem::dem {
 // forces, and the law's updated history row (AVX2 has no scatter store, so the walk writes it).
 template <int StateSize> struct PairLanes {
   int count = 0;
-  int a[kLanes], b[kLanes], entry[kLanes];
+  int a[kLanes], b[kLanes], entry[kLanes], cross[kLanes]; // cross: the entry's cross slot or -1
   double dx[kLanes], dy[kLanes], dz[kLanes], dist2[kLanes];
   double fx[kLanes], fy[kLanes], fz[kLanes];                     // force on b
   double tx[kLanes], ty[kLanes], tz[kLanes];                     // n x F
