@@ -60,8 +60,6 @@ template <class Law> struct ForcePass {
     const auto add_lanes = KOKKOS_LAMBDA(Lanes & L) {
       // The partners' partial rows (or cross slots) were the walk's largest stall: ask for them
       // now, so they arrive while the lanes are evaluated.
-      for (int l = 0; l < L.count; ++l)
-        prefetch<1>(L.cross[l] < 0 ? &partial(L.b[l], 0) : &result(L.cross[l], 0));
       evaluate_lanes<Law>(L, b, state, ball_table, dt);
       for (int l = 0; l < L.count; ++l) {
         const int i = L.a[l], j = L.b[l], e = L.entry[l];
@@ -118,20 +116,30 @@ template <class Law> struct ForcePass {
           b.contact_force_max(i) = 0.0;
         }
       }
+      // Local copies of the Views the walk reads: a char store (active, pair_touching) may alias
+      // the closure, which would make every entry reload their data pointers from it.
+      const IndexView neighbors = list.neighbors, first_owned = list.first_owned;
+      const IndexView offsets = list.offsets, cross_slot = list.cross_slot;
+      const Vec3View position = b.position;
+      const ScalarView radius = b.radius;
       Lanes lanes;
       for (int i = begin; i < end; ++i) {
         if (i + kPrefetchBalls < end) {
           const int ahead = i + kPrefetchBalls;
-          for (int e = list.first_owned(ahead); e < list.offsets(ahead + 1); ++e)
-            prefetch<0>(&b.position(list.neighbors(e), 0));
+          for (int e = first_owned(ahead); e < offsets(ahead + 1); ++e) {
+            const int j = neighbors(e);
+            prefetch<0>(&position(j, 0));
+            prefetch<0>(&radius(j));
+          }
         }
-        const math::Vec3 xa = load3(b.position, i);
-        const double ra = b.radius(i);
-        for (int e = list.first_owned(i); e < list.offsets(i + 1); ++e) {
-          const int j = list.neighbors(e);
-          const math::Vec3 d = box.minimum_image(load3(b.position, j) - xa);
-          const double rb = b.radius(j);
+        const math::Vec3 xa = load3(position, i);
+        const double ra = radius(i);
+        for (int e = first_owned(i); e < offsets(i + 1); ++e) {
+          const int j = neighbors(e);
+          const math::Vec3 d = box.minimum_image(load3(position, j) - xa);
+          const double rb = radius(j);
           const double dist2 = math::norm2(d);
+          const int cross = cross_slot(e);
           if (dist2 >= (ra + rb) * (ra + rb)) {
             if (list.active(e)) {
               for (int s = 0; s < Law::state_size; ++s)
@@ -139,7 +147,6 @@ template <class Law> struct ForcePass {
               list.active(e) = 0;
               list.normal_force(e) = 0.0;
             }
-            const int cross = list.cross_slot(e);
             if (cross >= 0) list.pair_touching(cross) = 0;
             continue;
           }
@@ -147,7 +154,13 @@ template <class Law> struct ForcePass {
           lanes.a[l] = i;
           lanes.b[l] = j;
           lanes.entry[l] = e;
-          lanes.cross[l] = list.cross_slot(e);
+          lanes.cross[l] = cross;
+          // What the lane loop and add_lanes will read of the partner, asked for now.
+          prefetch<0>(&b.velocity(j, 0));
+          prefetch<0>(&b.angular_velocity(j, 0));
+          prefetch<0>(&b.inertial_mass(j));
+          prefetch<0>(&b.material(j));
+          prefetch<1>(cross < 0 ? &partial(j, 0) : &result(cross, 0));
           lanes.dx[l] = d.x;
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;
