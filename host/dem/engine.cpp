@@ -39,7 +39,8 @@ public:
   }
   int state_size() const override { return Law::state_size; }
   double run(const Engine& e) const override {
-    return m_pass.run(e.balls, e.next, e.list, e.wall_contacts, e.walls, e.box, e.motion);
+    return m_pass.run(e.balls, in_place(e.balls), e.list, e.wall_contacts, e.walls, e.box,
+                      e.motion);
   }
   math::Vec3 shear_force(const double* state) const override { return Law::load(state).shear; }
 
@@ -126,21 +127,14 @@ void Engine::rebuild() {
 void Engine::step(bool record) {
   if (need_rebuild) rebuild();
   motion.record = record || clumps.size() > 0 ? 1 : 0;
-  if (next.position.extent(0) != balls.position.extent(0)) {
-    next.position = Vec3View("mixdem::Engine::position", size());
-    next.velocity = Vec3View("mixdem::Engine::velocity", size());
-    next.angular_velocity = Vec3View("mixdem::Engine::angular_velocity", size());
-  }
   // A list restored from a checkpoint carries no derived data.
   if (list.offsets.extent(0) > 0 &&
       (list.cross_slot.extent(0) != list.neighbors.extent(0) || list.blocks == 0))
     derive_list_data();
   double worst = law->run(*this);
   if (clumps.size() > 0)
-    worst = std::max(worst, advance_clumps(clumps, balls, next, index_of_tag, box, motion));
-  std::swap(balls.position, next.position);
-  std::swap(balls.velocity, next.velocity);
-  std::swap(balls.angular_velocity, next.angular_velocity);
+    worst =
+        std::max(worst, advance_clumps(clumps, balls, in_place(balls), index_of_tag, box, motion));
   if (worst >= kFaultFlag) locate_fault();
   need_rebuild = worst > 0.25 * skin * skin; // half the skin, squared
   bool moved = false;

@@ -32,7 +32,6 @@ std::unique_ptr<LawPass> make_law_pass(const Model& model, const std::vector<Wal
 struct Engine {
   Model model;
   BallViews balls;
-  BallMotionViews next; // written by the cycle, then swapped with balls'
   NeighborList list;
   WallContacts wall_contacts;
   std::vector<WallGeometry> walls_host;

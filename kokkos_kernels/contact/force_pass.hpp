@@ -7,10 +7,10 @@
 // for a pair crossing into another block to its owner and to the pair's cross slot. The ball pass
 // then has each ball add its cross slots and its walls (in fixed orders: no atomics, the same
 // sums for any schedule), and advances runs of kLanes consecutive balls as lanes
-// (integrate.hpp, AdvanceLanes). Positions and velocities are read from the
-// current buffers and written to `next`, so every ball sees its neighbours at the same time level
-// (a Jacobi sweep). The loops know nothing of the law's algebra; a law is any type with Pair,
-// State, state_size, load/store and update (see linear_law.hpp).
+// (integrate.hpp, AdvanceLanes), writing to `next` (the engine: the balls' own Views, in_place in
+// ball_state.hpp; the pair pass has then read every ball, so each contact saw its two balls at
+// the same time level, a Jacobi sweep). The loops know nothing of the law's algebra; a law is any
+// type with Pair, State, state_size, load/store and update (see linear_law.hpp).
 //
 // Measured against the single fused pass that evaluated every contact twice (once per ball):
 // bench/README.md, "DEM cycle"; against the gather of every pair from a slot: "Sixth session".
