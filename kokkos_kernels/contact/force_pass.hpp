@@ -140,31 +140,34 @@ template <class Law> struct ForcePass {
           const double rb = radius(j);
           const double dist2 = math::norm2(d);
           const int cross = cross_slot(e);
-          if (dist2 >= (ra + rb) * (ra + rb)) {
-            if (list.active(e)) {
-              for (int s = 0; s < Law::state_size; ++s)
-                list.state(e, s) = 0.0;
-              list.active(e) = 0;
-              list.normal_force(e) = 0.0;
-            }
-            if (cross >= 0) list.pair_touching(cross) = 0;
-            continue;
+          // Every entry is written to the next lane and counted only if it touches: no branch on
+          // contact (a third of the entries touch, at random), only on its rare changes.
+          const bool touching = dist2 < (ra + rb) * (ra + rb);
+          if (!touching & (list.active(e) != 0)) { // the contact has just ended
+            for (int s = 0; s < Law::state_size; ++s)
+              list.state(e, s) = 0.0;
+            list.active(e) = 0;
+            list.normal_force(e) = 0.0;
           }
-          const int l = lanes.count++;
+          if (!touching & (cross >= 0)) list.pair_touching(cross) = 0;
+          const int l = lanes.count;
           lanes.a[l] = i;
           lanes.b[l] = j;
           lanes.entry[l] = e;
           lanes.cross[l] = cross;
-          // What the lane loop and add_lanes will read of the partner, asked for now.
-          prefetch<0>(&b.velocity(j, 0));
-          prefetch<0>(&b.angular_velocity(j, 0));
-          prefetch<0>(&b.inertial_mass(j));
-          prefetch<0>(&b.material(j));
-          prefetch<1>(cross < 0 ? &partial(j, 0) : &result(cross, 0));
+          // What the lane loop and add_lanes will read of the partner, asked for now (of ball i,
+          // already in cache, when the pair does not touch).
+          const int k = touching ? j : i;
+          prefetch<0>(&b.velocity(k, 0));
+          prefetch<0>(&b.angular_velocity(k, 0));
+          prefetch<0>(&b.inertial_mass(k));
+          prefetch<0>(&b.material(k));
+          prefetch<1>(cross < 0 ? &partial(k, 0) : &result(cross, 0));
           lanes.dx[l] = d.x;
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;
           lanes.dist2[l] = dist2;
+          lanes.count = l + (touching ? 1 : 0);
           if (lanes.count == kLanes) add_lanes(lanes);
         }
       }
