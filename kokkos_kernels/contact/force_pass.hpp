@@ -107,15 +107,12 @@ template <class Law> struct ForcePass {
     };
     const auto pairs = KOKKOS_LAMBDA(int p) {
       const int begin = list.block_start(p), end = list.block_start(p + 1);
-      for (int i = begin; i < end; ++i) {
-        double* row = &partial(i, 0);
-        for (int c = 0; c < kPartialFields; ++c)
-          row[c] = 0.0;
-        if (record) {
+      // The partial rows start at zero (the ball pass clears each after reading it).
+      if (record)
+        for (int i = begin; i < end; ++i) {
           b.contact_force_sum(i) = 0.0;
           b.contact_force_max(i) = 0.0;
         }
-      }
       // Local copies of the Views the walk reads: a char store (active, pair_touching) may alias
       // the closure, which would make every entry reload their data pointers from it.
       const IndexView neighbors = list.neighbors, first_owned = list.first_owned;
@@ -181,11 +178,15 @@ template <class Law> struct ForcePass {
       for (int l = 0; l < count; ++l) {
         const int i = begin + l;
         const double radius = b.radius(i);
-        const double* row = &partial(i, 0);
+        double* row = &partial(i, 0);
         math::Vec3 f{row[kForceX], row[kForceX + 1], row[kForceX + 2]};
         math::Vec3 m{row[kMomentX], row[kMomentX + 1], row[kMomentX + 2]};
         double stiffness = row[kPartialStiffness];
         int contacts = static_cast<int>(row[kPartialContacts]);
+        // Cleared for the next cycle's pair pass while in cache (a clearing pass at the start of
+        // each block missed on every row).
+        for (int c = 0; c < kPartialFields; ++c)
+          row[c] = 0.0;
         // The contact statistics of the pairs this ball owns, to which its walls add.
         double force_sum = record ? b.contact_force_sum(i) : 0.0;
         double force_max = record ? b.contact_force_max(i) : 0.0;

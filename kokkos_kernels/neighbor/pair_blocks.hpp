@@ -155,8 +155,7 @@ inline void assign_pair_blocks(NeighborList& list, const IndexView& tag, int blo
   list.pair_result = PairResultView(
       Kokkos::view_alloc("mixdem::NeighborList::pair_result", Kokkos::WithoutInitializing), cross);
   list.pair_touching = Kokkos::View<char*, ExecSpace>("mixdem::NeighborList::pair_touching", cross);
-  list.partial = PartialView(
-      Kokkos::view_alloc("mixdem::NeighborList::partial", Kokkos::WithoutInitializing), n);
+  list.partial = PartialView("mixdem::NeighborList::partial", n); // zero, as each pass leaves it
 }
 
 } // namespace mixdem::dem
