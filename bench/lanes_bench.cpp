@@ -71,6 +71,8 @@ Batch make_batch() {
     batch.lanes.dist2[l] = batch.lanes.dx[l] * batch.lanes.dx[l] +
                            batch.lanes.dy[l] * batch.lanes.dy[l] +
                            batch.lanes.dz[l] * batch.lanes.dz[l];
+    batch.lanes.ra[l] = radius(a);
+    batch.lanes.rb[l] = radius(b);
   }
   batch.lanes.count = kLanes;
   Kokkos::deep_copy(batch.balls.position, x);

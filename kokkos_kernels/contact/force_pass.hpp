@@ -164,6 +164,8 @@ template <class Law> struct ForcePass {
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;
           lanes.dist2[l] = dist2;
+          lanes.ra[l] = ra;
+          lanes.rb[l] = rb;
           lanes.count = l + (touching ? 1 : 0);
           if (lanes.count == kLanes) add_lanes(lanes);
         }

@@ -21,8 +21,9 @@ template <int StateSize> struct PairLanes {
   int count = 0;
   int a[kLanes], b[kLanes], entry[kLanes], cross[kLanes]; // cross: the entry's cross slot or -1
   double dx[kLanes], dy[kLanes], dz[kLanes], dist2[kLanes];
-  double fx[kLanes], fy[kLanes], fz[kLanes];                     // force on b
-  double tx[kLanes], ty[kLanes], tz[kLanes];                     // n x F
+  double ra[kLanes], rb[kLanes];             // the radii the walk read for its distance test
+  double fx[kLanes], fy[kLanes], fz[kLanes]; // force on b
+  double tx[kLanes], ty[kLanes], tz[kLanes]; // n x F
   double half_overlap[kLanes], lever_a[kLanes], lever_b[kLanes]; // r - U^n / 2
   double stiffness[kLanes], normal[kLanes];
   double state[StateSize][kLanes];
@@ -30,12 +31,12 @@ template <int StateSize> struct PairLanes {
 
 // One lane: ContactKinematics of seed 4.4.1 from the two balls, the law's update of the
 // contact's history row, and the results.
-template <class Law, class Lanes, class PairTable>
+template <class Law, class Lanes>
 KOKKOS_FORCEINLINE_FUNCTION void evaluate_lane(Lanes& L, int l, const BallViews& balls,
-                                               const StateView& state, const PairTable& table,
-                                               double dt) {
+                                               const StateView& state,
+                                               const typename Law::Pair& pair, double dt) {
   const int i = L.a[l], j = L.b[l], e = L.entry[l];
-  const double ra = balls.radius(i), rb = balls.radius(j);
+  const double ra = L.ra[l], rb = L.rb[l];
   const double dist = std::sqrt(L.dist2[l]);
   ContactKinematics k;
   k.overlap = ra + rb - dist; // eq. (4.1)
@@ -58,7 +59,7 @@ KOKKOS_FORCEINLINE_FUNCTION void evaluate_lane(Lanes& L, int l, const BallViews&
   for (int s = 0; s < Law::state_size; ++s)
     row[s] = state(e, s);
   typename Law::State st = Law::load(row);
-  const ContactForce out = Law::update(st, k, table(balls.material(i), balls.material(j)));
+  const ContactForce out = Law::update(st, k, pair);
   Law::store(st, row);
   for (int s = 0; s < Law::state_size; ++s)
     L.state[s][l] = row[s];
@@ -90,9 +91,16 @@ template <class Law, class Lanes, class PairTable> struct EvaluateLanes {
     const StateView s = state;
     const PairTable t = table;
     const int n = lanes.count;
-    MIXDEM_SIMD_LOOP
-    for (int l = 0; l < n; ++l)
-      evaluate_lane<Law>(lanes, l, b, s, t, dt);
+    if (t.extent(0) == 1) { // one ball material: no material or parameter gathers per lane
+      const typename Law::Pair pair = t(0, 0);
+      MIXDEM_SIMD_LOOP
+      for (int l = 0; l < n; ++l)
+        evaluate_lane<Law>(lanes, l, b, s, pair, dt);
+    } else {
+      MIXDEM_SIMD_LOOP
+      for (int l = 0; l < n; ++l)
+        evaluate_lane<Law>(lanes, l, b, s, t(b.material(lanes.a[l]), b.material(lanes.b[l])), dt);
+    }
   }
 };
 

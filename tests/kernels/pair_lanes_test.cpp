@@ -31,14 +31,15 @@ MaterialParams material(double normal_damping, double shear_damping) {
 }
 
 // Balls on a line, each touching the next at overlaps from 1e-7 to 1e-4 m, random velocities and
-// spins; material 1 is viscously damped.
+// spins; material 1 is viscously damped. With one material, all balls are of material 0 (the lanes
+// then take the pair parameters once, not per lane).
 struct Bed {
   BallViews balls = allocate_balls(kBalls);
   std::vector<std::pair<int, int>> pairs;
   std::vector<math::Vec3> shear; // history rows before the update
 };
 
-Bed make_bed(unsigned seed) {
+Bed make_bed(unsigned seed, int materials) {
   Bed bed;
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -60,7 +61,7 @@ Bed make_bed(unsigned seed) {
       w(i, k) = 20.0 * unit(gen);
     }
     m(i) = 2650.0 * 4.18879 * r(i) * r(i) * r(i);
-    mat(i) = (i / 2) % 2; // pairs of materials 0-0, 0-1, 1-1 along the line
+    mat(i) = materials == 1 ? 0 : (i / 2) % 2; // else pairs 0-0, 0-1, 1-1 along the line
   }
   Kokkos::deep_copy(bed.balls.position, x);
   Kokkos::deep_copy(bed.balls.velocity, v);
@@ -82,12 +83,12 @@ Bed make_bed(unsigned seed) {
 
 template <class Law> using Table = Kokkos::View<typename Law::Pair**, ExecSpace>;
 
-template <class Law> Table<Law> pair_table() {
+template <class Law> Table<Law> pair_table(int materials) {
   const MaterialParams m[2] = {material(0.0, 0.0), material(0.2, 0.1)};
-  Table<Law> table("pair_lanes_test::table", 2, 2);
+  Table<Law> table("pair_lanes_test::table", materials, materials);
   auto host = Kokkos::create_mirror_view(table);
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
+  for (int a = 0; a < materials; ++a)
+    for (int b = 0; b < materials; ++b)
       host(a, b) = Law::pair(m[a], m[b], false);
   Kokkos::deep_copy(table, host);
   return table;
@@ -141,7 +142,7 @@ template <class Law> std::vector<Expected> one_by_one(const Bed& bed, const Tabl
 }
 
 using Lanes = PairLanes<3>;
-using Evaluate = std::function<void(Lanes&, const BallViews&, const StateView&)>;
+using Evaluate = std::function<void(Lanes&, const BallViews&, const StateView&, int materials)>;
 
 // The batch: history rows in a StateView as the neighbour list holds them, lanes filled as the
 // block walk fills them, then `evaluate`.
@@ -149,6 +150,7 @@ Lanes in_lanes(const Bed& bed, StateView& state) {
   state = StateView("pair_lanes_test::state", bed.pairs.size(), 3);
   auto host_state = Kokkos::create_mirror_view(state);
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.position);
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bed.balls.radius);
   Lanes lanes;
   for (std::size_t c = 0; c < bed.pairs.size(); ++c) {
     const auto [a, b] = bed.pairs[c];
@@ -163,21 +165,24 @@ Lanes in_lanes(const Bed& bed, StateView& state) {
     lanes.dy[l] = d.y;
     lanes.dz[l] = d.z;
     lanes.dist2[l] = math::norm2(d);
+    lanes.ra[l] = r(a);
+    lanes.rb[l] = r(b);
   }
   Kokkos::deep_copy(state, host_state);
   return lanes;
 }
 
-template <class Law> void expect_lanes_equal_one_by_one(const Evaluate& evaluate) {
+template <class Law>
+void expect_lanes_equal_one_by_one(const Evaluate& evaluate, int materials = 2) {
   static_assert(Law::state_size == 3, "the lanes here carry a shear-force history");
   for (unsigned seed : {1u, 2u, 3u}) {
-    const Bed bed = make_bed(seed);
+    const Bed bed = make_bed(seed, materials);
     ASSERT_LE(bed.pairs.size(), static_cast<std::size_t>(kLanes));
-    const Table<Law> table = pair_table<Law>();
+    const Table<Law> table = pair_table<Law>(materials);
     const std::vector<Expected> want = one_by_one<Law>(bed, table);
     StateView state;
     Lanes lanes = in_lanes(bed, state);
-    evaluate(lanes, bed.balls, state);
+    evaluate(lanes, bed.balls, state, materials);
     int sliding = 0;
     for (int l = 0; l < lanes.count; ++l) {
       const Expected& e = want[l];
@@ -202,8 +207,9 @@ template <class Law> void expect_lanes_equal_one_by_one(const Evaluate& evaluate
   }
 }
 
-template <class Law> void evaluate_dispatched(Lanes& L, const BallViews& b, const StateView& s) {
-  evaluate_lanes<Law>(L, b, s, pair_table<Law>(), kDt);
+template <class Law>
+void evaluate_dispatched(Lanes& L, const BallViews& b, const StateView& s, int materials) {
+  evaluate_lanes<Law>(L, b, s, pair_table<Law>(materials), kDt);
 }
 
 TEST(PairLanes, HertzMindlinBatchEqualsContactByContact) {
@@ -214,20 +220,25 @@ TEST(PairLanes, LinearBatchEqualsContactByContact) {
   expect_lanes_equal_one_by_one<LinearLaw>(evaluate_dispatched<LinearLaw>);
 }
 
+TEST(PairLanes, OneMaterialBatchEqualsContactByContact) {
+  expect_lanes_equal_one_by_one<HertzMindlinLaw>(evaluate_dispatched<HertzMindlinLaw>, 1);
+  expect_lanes_equal_one_by_one<LinearLaw>(evaluate_dispatched<LinearLaw>, 1);
+}
+
 #if defined(MIXDEM_AVX2_LANES)
 using HertzLanes = EvaluateLanes<HertzMindlinLaw, Lanes, Table<HertzMindlinLaw>>;
 
 TEST(PairLanes, BaselineAndAvx2VariantsEqualContactByContact) {
   expect_lanes_equal_one_by_one<HertzMindlinLaw>(
-      [](Lanes& L, const BallViews& b, const StateView& s) {
-        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>();
+      [](Lanes& L, const BallViews& b, const StateView& s, int materials) {
+        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>(materials);
         HertzLanes body{L, b, s, table, kDt};
         run_lanes_baseline(body);
       });
   if (!cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2; the baseline variant was checked";
   expect_lanes_equal_one_by_one<HertzMindlinLaw>(
-      [](Lanes& L, const BallViews& b, const StateView& s) {
-        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>();
+      [](Lanes& L, const BallViews& b, const StateView& s, int materials) {
+        const Table<HertzMindlinLaw> table = pair_table<HertzMindlinLaw>(materials);
         HertzLanes body{L, b, s, table, kDt};
         run_lanes_avx2(body);
       });
