@@ -58,8 +58,6 @@ template <class Law> struct ForcePass {
     // Adds the collected lanes' results to the balls in collection order: ball a's partial row
     // gathers its owned pairs in entry order, as the partners' rows and cross slots do.
     const auto add_lanes = KOKKOS_LAMBDA(Lanes & L) {
-      // The partners' partial rows (or cross slots) were the walk's largest stall: ask for them
-      // now, so they arrive while the lanes are evaluated.
       evaluate_lanes<Law>(L, b, state, ball_table, dt);
       for (int l = 0; l < L.count; ++l) {
         const int i = L.a[l], j = L.b[l], e = L.entry[l];
@@ -153,7 +151,8 @@ template <class Law> struct ForcePass {
           lanes.entry[l] = e;
           lanes.cross[l] = cross;
           // What the lane loop and add_lanes will read of the partner, asked for now (of ball i,
-          // already in cache, when the pair does not touch).
+          // already in cache, when the pair does not touch): the partner's partial row and its
+          // motion were the walk's largest stalls (bench/README.md, "Eighth" and "Ninth session").
           const int k = touching ? j : i;
           prefetch<0>(&b.velocity(k, 0));
           prefetch<0>(&b.angular_velocity(k, 0));
