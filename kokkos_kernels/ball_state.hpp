@@ -69,19 +69,6 @@ inline BallViews allocate_balls(int n) {
   return b;
 }
 
-// Where the law of motion writes the state it advances (force_pass.hpp, clump/clump_pass.hpp).
-struct BallMotionViews {
-  Vec3View position, velocity, angular_velocity;
-};
-
-// The balls' own Views: the cycle advances balls in place. Its ball pass runs after the pair pass
-// has read every position and velocity and only touches each ball's own state, so every contact
-// still sees its two balls at the same time level (a second buffer cost 144 bytes of memory
-// traffic per ball and cycle; bench/README.md, "Ninth session").
-inline BallMotionViews in_place(const BallViews& b) {
-  return {b.position, b.velocity, b.angular_velocity};
-}
-
 // A wall as the kernels see it: a plane through `point` with unit `normal` into the particles;
 // finite when `finite` is set, then bounded by |(x-point).u| <= half_u and |(x-point).v| <= half_v
 // (contact with its edges and corners: contact/wall_contact.hpp).

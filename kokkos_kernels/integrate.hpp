@@ -138,7 +138,11 @@ KOKKOS_FORCEINLINE_FUNCTION double advance_ball(BallMotion& s, const math::Vec3&
 
 // The law of motion for a run of consecutive balls as vector lanes (vector_lanes.hpp): the ball
 // pass (contact/force_pass.hpp) leaves each ball's contact force, moment and stiffness sum here,
-// AdvanceLanes advances them all and leaves each displacement measure in d2.
+// AdvanceLanes advances them all in place and leaves each displacement measure in d2. In place,
+// since the ball pass starts after the pair pass has read every ball and touches only each ball's
+// own state: every contact still saw its two balls at the same time level (the second buffer of
+// earlier sessions cost 144 bytes of memory traffic per ball and cycle; bench/README.md, "Ninth
+// session").
 struct BallLanes {
   double fx[kLanes], fy[kLanes], fz[kLanes], mx[kLanes], my[kLanes], mz[kLanes];
   double stiffness[kLanes], d2[kLanes];
@@ -157,12 +161,10 @@ struct AdvanceLanes {
   BallLanes& lanes;
   int begin, count; // balls begin .. begin + count - 1
   const BallViews& balls;
-  const BallMotionViews& next;
   const MotionParams& motion;
   KOKKOS_FORCEINLINE_FUNCTION void operator()() const {
     // Local copies, so the stores cannot alias the Views' pointers (pair_lanes.hpp).
     const BallViews b = balls;
-    const BallMotionViews to = next;
     const MotionParams p = motion;
     BallLanes& L = lanes;
     const int n = count, first = begin;
@@ -174,9 +176,9 @@ struct AdvanceLanes {
                                 L.stiffness[l]};
       L.d2[l] = advance_ball(s, {L.fx[l], L.fy[l], L.fz[l]}, {L.mx[l], L.my[l], L.mz[l]}, inertia,
                              b.fixity(i), load3(b.position_at_build, i), p);
-      store3(to.position, i, s.x);
-      store3(to.velocity, i, s.v);
-      store3(to.angular_velocity, i, s.w);
+      store3(b.position, i, s.x);
+      store3(b.velocity, i, s.v);
+      store3(b.angular_velocity, i, s.w);
     }
   }
 };

@@ -39,8 +39,7 @@ public:
   }
   int state_size() const override { return Law::state_size; }
   double run(const Engine& e) const override {
-    return m_pass.run(e.balls, in_place(e.balls), e.list, e.wall_contacts, e.walls, e.box,
-                      e.motion);
+    return m_pass.run(e.balls, e.list, e.wall_contacts, e.walls, e.box, e.motion);
   }
   math::Vec3 shear_force(const double* state) const override { return Law::load(state).shear; }
 
@@ -133,8 +132,7 @@ void Engine::step(bool record) {
     derive_list_data();
   double worst = law->run(*this);
   if (clumps.size() > 0)
-    worst =
-        std::max(worst, advance_clumps(clumps, balls, in_place(balls), index_of_tag, box, motion));
+    worst = std::max(worst, advance_clumps(clumps, balls, index_of_tag, box, motion));
   if (worst >= kFaultFlag) locate_fault();
   need_rebuild = worst > 0.25 * skin * skin; // half the skin, squared
   bool moved = false;

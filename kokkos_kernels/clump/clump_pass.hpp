@@ -13,7 +13,7 @@
 //   component of the torque, T_k - alpha |T_k| sign(w_k), with w the world angular velocity at
 //   the half step (the one the kick updates), the rotational analogue of the balls' moment
 //   damping;
-// - pebbles: x_p = X + q b_p, v_p = V + w x (q b_p), w_p = w, written into the `next` buffer.
+// - pebbles: x_p = X + q b_p, v_p = V + w x (q b_p), w_p = w, written into the balls' Views.
 // Returns the largest squared pebble displacement since the last build (minimum image, so
 // periodic wrapping of pebbles at rebuild does not count) or kFaultFlag.
 #include "kokkos_kernels/clump/clump_state.hpp"
@@ -22,9 +22,8 @@
 
 namespace mixdem::dem {
 
-inline double advance_clumps(const ClumpViews& c, const BallViews& b, const BallMotionViews& next,
-                             const IndexView& index_of_tag, const PeriodicBox& box,
-                             const MotionParams& p) {
+inline double advance_clumps(const ClumpViews& c, const BallViews& b, const IndexView& index_of_tag,
+                             const PeriodicBox& box, const MotionParams& p) {
   double worst = 0.0;
   Kokkos::parallel_reduce(
       "mixdem::advance_clumps", StaticRange(0, c.size()),
@@ -63,9 +62,9 @@ inline double advance_clumps(const ClumpViews& c, const BallViews& b, const Ball
           const int i = index_of_tag(c.pebble_tag(e));
           const math::Vec3 r = math::rotate(q, load3(c.pebble_body, e));
           const math::Vec3 xp = x + r;
-          store3(next.position, i, xp);
-          store3(next.velocity, i, v + math::cross(w, r));
-          store3(next.angular_velocity, i, w);
+          store3(b.position, i, xp);
+          store3(b.velocity, i, v + math::cross(w, r));
+          store3(b.angular_velocity, i, w);
           const double d2 = math::norm2(box.minimum_image(xp - load3(b.position_at_build, i)));
           fault = fault || ball_fault(xp, p) || !(d2 == d2);
           max_d2 = d2 > max_d2 ? d2 : max_d2;

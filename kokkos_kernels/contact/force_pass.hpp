@@ -7,10 +7,10 @@
 // for a pair crossing into another block to its owner and to the pair's cross slot. The ball pass
 // then has each ball add its cross slots and its walls (in fixed orders: no atomics, the same
 // sums for any schedule), and advances runs of kLanes consecutive balls as lanes
-// (integrate.hpp, AdvanceLanes), writing to `next` (the engine: the balls' own Views, in_place in
-// ball_state.hpp; the pair pass has then read every ball, so each contact saw its two balls at
-// the same time level, a Jacobi sweep). The loops know nothing of the law's algebra; a law is any
-// type with Pair, State, state_size, load/store and update (see linear_law.hpp).
+// (integrate.hpp, AdvanceLanes), in place: the pair pass has then read every ball, so each
+// contact saw its two balls at the same time level (a Jacobi sweep). The loops know nothing of the
+// law's algebra; a law is any type with Pair, State, state_size, load/store and update (see
+// linear_law.hpp).
 //
 // Measured against the single fused pass that evaluated every contact twice (once per ball):
 // bench/README.md, "DEM cycle"; against the gather of every pair from a slot: "Sixth session".
@@ -43,9 +43,8 @@ template <class Law> struct ForcePass {
   PairTable wall_pairs; // (walls, materials): the wall is entity a
 
   // Returns the largest squared displacement since the last build (or kFaultFlag).
-  double run(const BallViews& b, const BallMotionViews& next, const NeighborList& list,
-             const WallContacts& wc, const WallView& walls, const PeriodicBox& box,
-             const MotionParams& motion) const {
+  double run(const BallViews& b, const NeighborList& list, const WallContacts& wc,
+             const WallView& walls, const PeriodicBox& box, const MotionParams& motion) const {
     const double dt = motion.dt;
     double worst = 0.0;
     const int wall_count = static_cast<int>(walls.extent(0));
@@ -256,7 +255,7 @@ template <class Law> struct ForcePass {
         }
         lanes.set(l, f, m, stiffness);
       }
-      AdvanceLanes body{lanes, begin, count, b, next, motion};
+      AdvanceLanes body{lanes, begin, count, b, motion};
       run_lanes(body);
       for (int l = 0; l < count; ++l)
         max_d2 = lanes.d2[l] > max_d2 ? lanes.d2[l] : max_d2;

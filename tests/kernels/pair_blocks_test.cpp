@@ -127,7 +127,8 @@ TEST(PairBlocks, DefaultCountIsAtLeastTheMinimumAndNeverAboveTheBalls) {
 // One force pass of the overlapping bed, cut into `blocks`.
 struct PassResult {
   std::vector<double> force, moment, position, velocity, spin, state;
-  std::vector<int> contacts;
+  std::vector<double> first_state; // shear histories after the first cycle
+  std::vector<int> contacts, first_contacts;
 };
 
 PassResult force_pass(const SortedBed& bed, int blocks) {
@@ -173,7 +174,6 @@ PassResult force_pass(const SortedBed& bed, int blocks) {
   wc.state = StateView("wall_state", n, 0);
   wc.force = decltype(wc.force)("wall_force", n, 0);
   wc.active = decltype(wc.active)("wall_active", n, 0);
-  const BallMotionViews next{Vec3View("x", n), Vec3View("v", n), Vec3View("w", n)};
   MotionParams motion;
   motion.gravity = {0.0, 0.0, -9.81};
   motion.local_damping = 0.7;
@@ -182,10 +182,6 @@ PassResult force_pass(const SortedBed& bed, int blocks) {
     motion.lower[k] = kLower[k] - 1.0;
     motion.upper[k] = kUpper[k] + 1.0;
   }
-  // Two cycles, so the second one starts from the first one's shear history.
-  pass.run(b, next, list, wc, WallView("walls", 0), PeriodicBox{}, motion);
-  pass.run(b, next, list, wc, WallView("walls", 0), PeriodicBox{}, motion);
-
   PassResult out;
   auto flat = [](const auto& view, std::vector<double>& into) {
     auto h = host(view);
@@ -193,11 +189,19 @@ PassResult force_pass(const SortedBed& bed, int blocks) {
       for (std::size_t k = 0; k < h.extent(1); ++k)
         into.push_back(h(i, k));
   };
+  // Two cycles, so the second one starts from the first one's shear history (and, the balls
+  // being advanced in place, from its motion).
+  pass.run(b, list, wc, WallView("walls", 0), PeriodicBox{}, motion);
+  flat(list.state, out.first_state);
+  auto first_count = host(b.contact_count);
+  out.first_contacts.assign(first_count.data(), first_count.data() + n);
+  pass.run(b, list, wc, WallView("walls", 0), PeriodicBox{}, motion);
+
   flat(b.force, out.force);
   flat(b.moment, out.moment);
-  flat(next.position, out.position);
-  flat(next.velocity, out.velocity);
-  flat(next.angular_velocity, out.spin);
+  flat(b.position, out.position);
+  flat(b.velocity, out.velocity);
+  flat(b.angular_velocity, out.spin);
   flat(list.state, out.state);
   auto count = host(b.contact_count);
   out.contacts.assign(count.data(), count.data() + n);
@@ -219,13 +223,17 @@ TEST(PairBlocks, ForcesDoNotDependOnTheBlockCut) {
   const int n = 3000;
   const SortedBed bed = sorted_bed(n);
   const PassResult one = force_pass(bed, 1);
-  const int touching = std::accumulate(one.contacts.begin(), one.contacts.end(), 0);
+  const int touching = std::accumulate(one.first_contacts.begin(), one.first_contacts.end(), 0);
   ASSERT_GT(touching, n / 4) << "the bed must overlap for the test to mean anything";
   for (int blocks : {7, n}) {
     const PassResult other = force_pass(bed, blocks);
     EXPECT_EQ(one.contacts, other.contacts) << blocks << " blocks";
     EXPECT_EQ(one.state.size(), other.state.size());
-    EXPECT_TRUE(one.state == other.state) << "shear histories differ with " << blocks << " blocks";
+    // After one cycle each history depends on its own pair alone: the same bits. After two, on
+    // the balls' motion, whose force sums the cut orders differently: equal up to rounding.
+    EXPECT_TRUE(one.first_state == other.first_state)
+        << "shear histories differ with " << blocks << " blocks";
+    expect_close(one.state, other.state, "shear history");
     expect_close(one.force, other.force, "force");
     expect_close(one.moment, other.moment, "moment");
     expect_close(one.position, other.position, "position");
