@@ -40,6 +40,12 @@ template <int ForWrite> KOKKOS_FORCEINLINE_FUNCTION void prefetch(const void* p)
 #endif
 }
 
+// c ? a : b without a branch: GCC compiles a plain `?:` between two indices of the walk into a
+// jump, mispredicted whenever c is random (bench/README.md, "Tenth session").
+KOKKOS_FORCEINLINE_FUNCTION int select_index(bool c, int a, int b) {
+  return b ^ ((a ^ b) & -static_cast<int>(c));
+}
+
 #if defined(MIXDEM_AVX2_LANES)
 inline bool cpu_has_avx2() {
   static const bool has = __builtin_cpu_supports("avx2");

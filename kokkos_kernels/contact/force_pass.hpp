@@ -152,12 +152,13 @@ template <class Law> struct ForcePass {
           // What the lane loop and add_lanes will read of the partner, asked for now (of ball i,
           // already in cache, when the pair does not touch): the partner's partial row and its
           // motion were the walk's largest stalls (bench/README.md, "Eighth" and "Ninth session").
-          const int k = touching ? j : i;
+          const int k = select_index(touching, j, i);
           prefetch<0>(&b.velocity(k, 0));
           prefetch<0>(&b.angular_velocity(k, 0));
           prefetch<0>(&b.inertial_mass(k));
           prefetch<0>(&b.material(k));
-          prefetch<1>(cross < 0 ? &partial(k, 0) : &result(cross, 0));
+          const double* sums[2] = {&partial(k, 0), &result(select_index(cross < 0, 0, cross), 0)};
+          prefetch<1>(sums[cross >= 0]);
           lanes.dx[l] = d.x;
           lanes.dy[l] = d.y;
           lanes.dz[l] = d.z;
