@@ -32,9 +32,9 @@ struct WallContacts {
 
 using WallView = Kokkos::View<WallGeometry*, ExecSpace>;
 
-// The walk asks for the positions of the partners of the ball this many ahead (8 and 16 measured
-// alike; bench/README.md, "Eighth session").
-constexpr int kPrefetchBalls = 8;
+// The walk asks for the position of the partner this many owned entries ahead (about 8 balls;
+// 8 and 16 balls measured alike, bench/README.md, "Eighth session").
+constexpr int kPrefetchEntries = 20;
 
 template <class Law> struct ForcePass {
   using PairTable = Kokkos::View<typename Law::Pair**, ExecSpace>;
@@ -112,62 +112,61 @@ template <class Law> struct ForcePass {
         }
       // Local copies of the Views the walk reads: a char store (active, pair_touching) may alias
       // the closure, which would make every entry reload their data pointers from it.
-      const IndexView neighbors = list.neighbors, first_owned = list.first_owned;
-      const IndexView offsets = list.offsets, cross_slot = list.cross_slot;
+      const IndexView neighbors = list.neighbors, owned_entry = list.owned_entry;
+      const IndexView owned_ball = list.owned_ball, cross_slot = list.cross_slot;
       const Vec3View position = b.position;
       const ScalarView radius = b.radius;
       Lanes lanes;
-      for (int i = begin; i < end; ++i) {
-        if (i + kPrefetchBalls < end) {
-          const int ahead = i + kPrefetchBalls;
-          for (int e = first_owned(ahead); e < offsets(ahead + 1); ++e) {
-            const int j = neighbors(e);
-            prefetch<0>(&position(j, 0));
-            prefetch<0>(&radius(j));
-          }
-        }
+      // The block's owned entries as one sequence: the ball's own data are L1 hits when it owns
+      // several entries in a row.
+      const int k_begin = list.owned_start(begin), k_end = list.owned_start(end);
+      for (int k = k_begin; k < k_end; ++k) {
+        const int ahead =
+            neighbors(owned_entry(k + kPrefetchEntries < k_end ? k + kPrefetchEntries : k_end - 1));
+        prefetch<0>(&position(ahead, 0));
+        prefetch<0>(&radius(ahead));
+        const int i = owned_ball(k), e = owned_entry(k);
+        const int j = neighbors(e);
         const math::Vec3 xa = load3(position, i);
         const double ra = radius(i);
-        for (int e = first_owned(i); e < offsets(i + 1); ++e) {
-          const int j = neighbors(e);
-          const math::Vec3 d = box.minimum_image(load3(position, j) - xa);
-          const double rb = radius(j);
-          const double dist2 = math::norm2(d);
-          const int cross = cross_slot(e);
-          // Every entry is written to the next lane and counted only if it touches: no branch on
-          // contact (a third of the entries touch, at random), only on its rare changes.
-          const bool touching = dist2 < (ra + rb) * (ra + rb);
-          if (!touching & (list.active(e) != 0)) { // the contact has just ended
-            for (int s = 0; s < Law::state_size; ++s)
-              list.state(e, s) = 0.0;
-            list.active(e) = 0;
-            list.normal_force(e) = 0.0;
-          }
-          if (!touching & (cross >= 0)) list.pair_touching(cross) = 0;
-          const int l = lanes.count;
-          lanes.a[l] = i;
-          lanes.b[l] = j;
-          lanes.entry[l] = e;
-          lanes.cross[l] = cross;
-          // What the lane loop and add_lanes will read of the partner, asked for now (of ball i,
-          // already in cache, when the pair does not touch): the partner's partial row and its
-          // motion were the walk's largest stalls (bench/README.md, "Eighth" and "Ninth session").
-          const int k = select_index(touching, j, i);
-          prefetch<0>(&b.velocity(k, 0));
-          prefetch<0>(&b.angular_velocity(k, 0));
-          prefetch<0>(&b.inertial_mass(k));
-          prefetch<0>(&b.material(k));
-          const double* sums[2] = {&partial(k, 0), &result(select_index(cross < 0, 0, cross), 0)};
-          prefetch<1>(sums[cross >= 0]);
-          lanes.dx[l] = d.x;
-          lanes.dy[l] = d.y;
-          lanes.dz[l] = d.z;
-          lanes.dist2[l] = dist2;
-          lanes.ra[l] = ra;
-          lanes.rb[l] = rb;
-          lanes.count = l + (touching ? 1 : 0);
-          if (lanes.count == kLanes) add_lanes(lanes);
+        const math::Vec3 d = box.minimum_image(load3(position, j) - xa);
+        const double rb = radius(j);
+        const double dist2 = math::norm2(d);
+        const int cross = cross_slot(e);
+        // Every entry is written to the next lane and counted only if it touches: no branch on
+        // contact (a third of the entries touch, at random), only on its rare changes.
+        const bool touching = dist2 < (ra + rb) * (ra + rb);
+        if (!touching & (list.active(e) != 0)) { // the contact has just ended
+          for (int s = 0; s < Law::state_size; ++s)
+            list.state(e, s) = 0.0;
+          list.active(e) = 0;
+          list.normal_force(e) = 0.0;
         }
+        if (!touching & (cross >= 0)) list.pair_touching(cross) = 0;
+        const int l = lanes.count;
+        lanes.a[l] = i;
+        lanes.b[l] = j;
+        lanes.entry[l] = e;
+        lanes.cross[l] = cross;
+        // What the lane loop and add_lanes will read of the partner, asked for now (of ball i,
+        // already in cache, when the pair does not touch): the partner's partial row and its
+        // motion were the walk's largest stalls (bench/README.md, "Eighth" and "Ninth session").
+        const int p_or_self = select_index(touching, j, i);
+        prefetch<0>(&b.velocity(p_or_self, 0));
+        prefetch<0>(&b.angular_velocity(p_or_self, 0));
+        prefetch<0>(&b.inertial_mass(p_or_self));
+        prefetch<0>(&b.material(p_or_self));
+        const double* sums[2] = {&partial(p_or_self, 0),
+                                 &result(select_index(cross < 0, 0, cross), 0)};
+        prefetch<1>(sums[cross >= 0]);
+        lanes.dx[l] = d.x;
+        lanes.dy[l] = d.y;
+        lanes.dz[l] = d.z;
+        lanes.dist2[l] = dist2;
+        lanes.ra[l] = ra;
+        lanes.rb[l] = rb;
+        lanes.count = l + (touching ? 1 : 0);
+        if (lanes.count == kLanes) add_lanes(lanes);
       }
       if (lanes.count > 0) add_lanes(lanes);
     };

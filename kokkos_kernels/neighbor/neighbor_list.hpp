@@ -26,7 +26,13 @@ struct NeighborList {
   Kokkos::View<char*, ExecSpace> active; // entry was in contact at the last force pass
   ScalarView normal_force; // per entry: normal force at the last recording force pass, N
   // One evaluation per contact (pair_blocks.hpp): derived from the arrays above after each build.
-  IndexView first_owned;      // N: a ball's owned entries are [first_owned(i), offsets(i + 1))
+  IndexView first_owned; // N: a ball's owned entries are [first_owned(i), offsets(i + 1))
+  // The owned entries of all balls in ball order, one flat sequence the pair pass walks without a
+  // loop per ball (whose varying trip counts cost two mispredicted exits per ball): ball i's are
+  // [owned_start(i), owned_start(i + 1)), the k-th is entry owned_entry(k) of ball owned_ball(k).
+  IndexView owned_start; // N + 1
+  IndexView owned_entry;
+  IndexView owned_ball;
   int blocks = 0;             // the pair pass's blocks of consecutive balls
   IndexView block_start;      // blocks + 1
   IndexView cross_slot;       // per entry: the slot of an owned pair crossing blocks, else -1

@@ -87,9 +87,9 @@ inline IndexView cut_blocks(const IndexView& owned, int blocks) {
   return start;
 }
 
-// Derives first_owned, the block cut and the cross slots (each ball's incoming ones consecutive,
-// in the fixed order of its segment) from a built list; `blocks` (0: default_block_count) is a
-// parameter for the tests.
+// Derives first_owned, the flat sequence of owned entries, the block cut and the cross slots (each
+// ball's incoming ones consecutive, in the fixed order of its segment) from a built list; `blocks`
+// (0: default_block_count) is a parameter for the tests.
 inline void assign_pair_blocks(NeighborList& list, const IndexView& tag, int blocks = 0) {
   const int n = static_cast<int>(list.offsets.extent(0)) - 1;
   blocks = std::max(1, std::min(blocks > 0 ? blocks : default_block_count(n), n));
@@ -104,6 +104,23 @@ inline void assign_pair_blocks(NeighborList& list, const IndexView& tag, int blo
           c += tag(neighbors(e)) > tag(i) ? 1 : 0;
         owned(i) = c;
         first_owned(i) = offsets(i + 1) - c;
+      });
+  list.owned_start = IndexView("mixdem::NeighborList::owned_start", n + 1);
+  const IndexView owned_start = list.owned_start;
+  const int owned_total = exclusive_scan("mixdem::pair_blocks::scan_owned", owned, owned_start);
+  list.owned_entry = IndexView(
+      Kokkos::view_alloc("mixdem::NeighborList::owned_entry", Kokkos::WithoutInitializing),
+      owned_total);
+  list.owned_ball =
+      IndexView(Kokkos::view_alloc("mixdem::NeighborList::owned_ball", Kokkos::WithoutInitializing),
+                owned_total);
+  const IndexView owned_entry = list.owned_entry, owned_ball = list.owned_ball;
+  Kokkos::parallel_for(
+      "mixdem::pair_blocks::flatten_owned", StaticRange(0, n), KOKKOS_LAMBDA(int i) {
+        for (int k = owned_start(i); k < owned_start(i + 1); ++k) {
+          owned_entry(k) = first_owned(i) + (k - owned_start(i));
+          owned_ball(k) = i;
+        }
       });
   list.blocks = blocks;
   list.block_start = cut_blocks(owned, blocks);

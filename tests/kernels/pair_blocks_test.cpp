@@ -118,6 +118,35 @@ TEST(PairBlocks, EachCrossingPairHasOneSlotThatOnlyItsPartnerReads) {
       ASSERT_EQ(partner_of_slot[c], j) << "ball " << j << " reads slot " << c << ", not its own";
 }
 
+TEST(PairBlocks, FlatOwnedSequenceListsEveryOwnedEntryOnceInBallOrder) {
+  const int n = 3000;
+  const SortedBed bed = sorted_bed(n);
+  const BallViews b = upload_geometry(bed.x, bed.r, bed.plan.level_of_ball, bed.tags);
+  NeighborList list;
+  NeighborBuilder(bed.plan, PeriodicBox{}).build(b, list, 3);
+  assign_pair_blocks(list, b.tag, 4);
+  auto off = host(list.offsets);
+  auto nb = host(list.neighbors);
+  auto owned_start = host(list.owned_start);
+  auto owned_entry = host(list.owned_entry);
+  auto owned_ball = host(list.owned_ball);
+  ASSERT_EQ(owned_start.extent(0), static_cast<std::size_t>(n + 1));
+  ASSERT_EQ(owned_start(n), list.entries() / 2);
+  ASSERT_EQ(owned_entry.extent(0), static_cast<std::size_t>(owned_start(n)));
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(owned_start(i), k) << "ball " << i;
+    for (int e = off(i); e < off(i + 1); ++e) {
+      if (bed.tags[nb(e)] < bed.tags[i]) continue; // the partner owns it
+      ASSERT_EQ(owned_entry(k), e) << "owned entry " << k;
+      ASSERT_EQ(owned_ball(k), i) << "owned entry " << k;
+      ++k;
+    }
+  }
+  EXPECT_EQ(k, owned_start(n));
+  EXPECT_GT(k, 0) << "the bed has pairs";
+}
+
 TEST(PairBlocks, DefaultCountIsAtLeastTheMinimumAndNeverAboveTheBalls) {
   EXPECT_EQ(default_block_count(3), 3);
   EXPECT_GE(default_block_count(100000), kMinHostBlocks);

@@ -106,10 +106,10 @@ template <class Law> std::vector<Expected> one_by_one(const Bed& bed, const Tabl
   auto host = [](const auto& view) {
     return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
   };
-  const BallViews& b = bed.balls;
-  auto x = host(b.position), v = host(b.velocity), w = host(b.angular_velocity);
-  auto r = host(b.radius), m = host(b.inertial_mass);
-  auto mat = host(b.material);
+  const BallViews& balls = bed.balls;
+  auto x = host(balls.position), v = host(balls.velocity), w = host(balls.angular_velocity);
+  auto r = host(balls.radius), m = host(balls.inertial_mass);
+  auto mat = host(balls.material);
   auto params = host(table);
   auto vec = [](const auto& view, int i) { return math::Vec3{view(i, 0), view(i, 1), view(i, 2)}; };
   std::vector<Expected> out;
