@@ -114,8 +114,14 @@ template <class Law> struct ForcePass {
       // the closure, which would make every entry reload their data pointers from it.
       const IndexView neighbors = list.neighbors, owned_entry = list.owned_entry;
       const IndexView owned_ball = list.owned_ball, cross_slot = list.cross_slot;
-      const Vec3View position = b.position;
-      const ScalarView radius = b.radius;
+      const Vec3View position = b.position, velocity = b.velocity, spin = b.angular_velocity;
+      const ScalarView radius = b.radius, inertial_mass = b.inertial_mass;
+      const IndexView material = b.material;
+      const auto active = list.active;
+      const auto pair_touching = list.pair_touching;
+      const PartialView sums_of = partial;
+      const PairResultView slot_of = result;
+      const PeriodicBox pbox = box;
       Lanes lanes;
       // The block's owned entries as one sequence: the ball's own data are L1 hits when it owns
       // several entries in a row.
@@ -129,20 +135,20 @@ template <class Law> struct ForcePass {
         const int j = neighbors(e);
         const math::Vec3 xa = load3(position, i);
         const double ra = radius(i);
-        const math::Vec3 d = box.minimum_image(load3(position, j) - xa);
+        const math::Vec3 d = pbox.minimum_image(load3(position, j) - xa);
         const double rb = radius(j);
         const double dist2 = math::norm2(d);
         const int cross = cross_slot(e);
         // Every entry is written to the next lane and counted only if it touches: no branch on
         // contact (a third of the entries touch, at random), only on its rare changes.
         const bool touching = dist2 < (ra + rb) * (ra + rb);
-        if (!touching & (list.active(e) != 0)) { // the contact has just ended
+        if (!touching & (active(e) != 0)) { // the contact has just ended
           for (int s = 0; s < Law::state_size; ++s)
             list.state(e, s) = 0.0;
-          list.active(e) = 0;
+          active(e) = 0;
           list.normal_force(e) = 0.0;
         }
-        if (!touching & (cross >= 0)) list.pair_touching(cross) = 0;
+        if (!touching & (cross >= 0)) pair_touching(cross) = 0;
         const int l = lanes.count;
         lanes.a[l] = i;
         lanes.b[l] = j;
@@ -152,12 +158,12 @@ template <class Law> struct ForcePass {
         // already in cache, when the pair does not touch): the partner's partial row and its
         // motion were the walk's largest stalls (bench/README.md, "Eighth" and "Ninth session").
         const int p_or_self = select_index(touching, j, i);
-        prefetch<0>(&b.velocity(p_or_self, 0));
-        prefetch<0>(&b.angular_velocity(p_or_self, 0));
-        prefetch<0>(&b.inertial_mass(p_or_self));
-        prefetch<0>(&b.material(p_or_self));
-        const double* sums[2] = {&partial(p_or_self, 0),
-                                 &result(select_index(cross < 0, 0, cross), 0)};
+        prefetch<0>(&velocity(p_or_self, 0));
+        prefetch<0>(&spin(p_or_self, 0));
+        prefetch<0>(&inertial_mass(p_or_self));
+        prefetch<0>(&material(p_or_self));
+        const double* sums[2] = {&sums_of(p_or_self, 0),
+                                 &slot_of(select_index(cross < 0, 0, cross), 0)};
         prefetch<1>(sums[cross >= 0]);
         lanes.dx[l] = d.x;
         lanes.dy[l] = d.y;
