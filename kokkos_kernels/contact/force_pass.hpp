@@ -122,6 +122,7 @@ template <class Law> struct ForcePass {
       const PartialView sums_of = partial;
       const PairResultView slot_of = result;
       const PeriodicBox pbox = box;
+      const StateView history = state;
       Lanes lanes;
       // The block's owned entries as one sequence: the ball's own data are L1 hits when it owns
       // several entries in a row.
@@ -165,6 +166,10 @@ template <class Law> struct ForcePass {
         const double* sums[2] = {&sums_of(p_or_self, 0),
                                  &slot_of(select_index(cross < 0, 0, cross), 0)};
         prefetch<1>(sums[cross >= 0]);
+        // And the history row, which the lanes gather at random-looking offsets the hardware
+        // prefetcher does not follow (perf: their largest stall).
+        prefetch<1>(&history(e, 0));
+        prefetch<1>(&history(e, Law::state_size - 1));
         lanes.dx[l] = d.x;
         lanes.dy[l] = d.y;
         lanes.dz[l] = d.z;
