@@ -123,6 +123,7 @@ template <class Law> struct ForcePass {
       const PairResultView slot_of = result;
       const PeriodicBox pbox = box;
       const StateView history = state;
+      const bool many_materials = ball_table.extent(0) > 1;
       Lanes lanes;
       // The block's owned entries as one sequence: the ball's own data are L1 hits when it owns
       // several entries in a row.
@@ -162,7 +163,7 @@ template <class Law> struct ForcePass {
         prefetch<0>(&velocity(p_or_self, 0));
         prefetch<0>(&spin(p_or_self, 0));
         prefetch<0>(&inertial_mass(p_or_self));
-        prefetch<0>(&material(p_or_self));
+        if (many_materials) prefetch<0>(&material(p_or_self)); // else the lanes do not read it
         const double* sums[2] = {&sums_of(p_or_self, 0),
                                  &slot_of(select_index(cross < 0, 0, cross), 0)};
         prefetch<1>(sums[cross >= 0]);
