@@ -79,6 +79,12 @@ MIXDEM_HOST_DEVICE bool update_shear_force(math::Vec3& shear, const ContactKinem
   return slides;
 }
 
+// Whether a law's update with these pair parameters reads ContactKinematics::mass: only its
+// dashpots do (frictional_contact_force below selects the undamped force otherwise).
+template <class Pair> MIXDEM_HOST_DEVICE bool has_dashpots(const Pair& p) {
+  return p.normal_damping > 0.0 || p.shear_damping > 0.0;
+}
+
 // Viscous dashpot force on b at critical ratio beta for stiffness k (c = 2 beta sqrt(m k)).
 MIXDEM_HOST_DEVICE math::Vec3 dashpot(const math::Vec3& velocity, double beta, double mass,
                                       double k) {

@@ -124,6 +124,7 @@ template <class Law> struct ForcePass {
       const PeriodicBox pbox = box;
       const StateView history = state;
       const bool many_materials = ball_table.extent(0) > 1;
+      const bool reads_mass = many_materials || has_dashpots(ball_table(0, 0)); // pair_lanes.hpp
       Lanes lanes;
       // The block's owned entries as one sequence: the ball's own data are L1 hits when it owns
       // several entries in a row.
@@ -162,7 +163,7 @@ template <class Law> struct ForcePass {
         const int p_or_self = select_index(touching, j, i);
         prefetch<0>(&velocity(p_or_self, 0));
         prefetch<0>(&spin(p_or_self, 0));
-        prefetch<0>(&inertial_mass(p_or_self));
+        if (reads_mass) prefetch<0>(&inertial_mass(p_or_self));
         if (many_materials) prefetch<0>(&material(p_or_self)); // else the lanes do not read it
         const double* sums[2] = {&sums_of(p_or_self, 0),
                                  &slot_of(select_index(cross < 0, 0, cross), 0)};

@@ -30,8 +30,9 @@ template <int StateSize> struct PairLanes {
 };
 
 // One lane: ContactKinematics of seed 4.4.1 from the two balls, the law's update of the
-// contact's history row, and the results.
-template <class Law, class Lanes>
+// contact's history row, and the results. Without dashpots the law does not read the effective
+// mass, so the lane does not gather the balls' masses (a cache line per partner).
+template <class Law, bool Dashpots, class Lanes>
 KOKKOS_FORCEINLINE_FUNCTION void evaluate_lane(Lanes& L, int l, const BallViews& balls,
                                                const StateView& state,
                                                const typename Law::Pair& pair, double dt) {
@@ -49,8 +50,12 @@ KOKKOS_FORCEINLINE_FUNCTION void evaluate_lane(Lanes& L, int l, const BallViews&
                (load3(balls.velocity, i) + math::cross(wa, lever_a * k.normal));
   k.radius_a = ra;
   k.radius_b = rb;
-  const double ma = balls.inertial_mass(i), mb = balls.inertial_mass(j);
-  k.mass = ma * mb / (ma + mb);
+  if constexpr (Dashpots) {
+    const double ma = balls.inertial_mass(i), mb = balls.inertial_mass(j);
+    k.mass = ma * mb / (ma + mb);
+  } else {
+    k.mass = 0.0; // not read
+  }
   k.dt = dt;
   k.spin = 0.5 * (wa + wb);
   // The history row through View indices, not a pointer into it: indexed loads the vectorizer
@@ -93,13 +98,20 @@ template <class Law, class Lanes, class PairTable> struct EvaluateLanes {
     const int n = lanes.count;
     if (t.extent(0) == 1) { // one ball material: no material or parameter gathers per lane
       const typename Law::Pair pair = t(0, 0);
-      MIXDEM_SIMD_LOOP
-      for (int l = 0; l < n; ++l)
-        evaluate_lane<Law>(lanes, l, b, s, pair, dt);
+      if (has_dashpots(pair)) {
+        MIXDEM_SIMD_LOOP
+        for (int l = 0; l < n; ++l)
+          evaluate_lane<Law, true>(lanes, l, b, s, pair, dt);
+      } else {
+        MIXDEM_SIMD_LOOP
+        for (int l = 0; l < n; ++l)
+          evaluate_lane<Law, false>(lanes, l, b, s, pair, dt);
+      }
     } else {
       MIXDEM_SIMD_LOOP
       for (int l = 0; l < n; ++l)
-        evaluate_lane<Law>(lanes, l, b, s, t(b.material(lanes.a[l]), b.material(lanes.b[l])), dt);
+        evaluate_lane<Law, true>(lanes, l, b, s, t(b.material(lanes.a[l]), b.material(lanes.b[l])),
+                                 dt);
     }
   }
 };

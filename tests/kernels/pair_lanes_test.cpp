@@ -61,7 +61,7 @@ Bed make_bed(unsigned seed, int materials) {
       w(i, k) = 20.0 * unit(gen);
     }
     m(i) = 2650.0 * 4.18879 * r(i) * r(i) * r(i);
-    mat(i) = materials == 1 ? 0 : (i / 2) % 2; // else pairs 0-0, 0-1, 1-1 along the line
+    mat(i) = materials == 2 ? (i / 2) % 2 : 0; // pairs 0-0, 0-1, 1-1 along the line
   }
   Kokkos::deep_copy(bed.balls.position, x);
   Kokkos::deep_copy(bed.balls.velocity, v);
@@ -83,13 +83,18 @@ Bed make_bed(unsigned seed, int materials) {
 
 template <class Law> using Table = Kokkos::View<typename Law::Pair**, ExecSpace>;
 
+// A pseudo count of materials: one material, the damped one (the lanes then gather the masses).
+constexpr int kOneDampedMaterial = -1;
+
 template <class Law> Table<Law> pair_table(int materials) {
   const MaterialParams m[2] = {material(0.0, 0.0), material(0.2, 0.1)};
-  Table<Law> table("pair_lanes_test::table", materials, materials);
+  const int count = materials == kOneDampedMaterial ? 1 : materials;
+  const int first = materials == kOneDampedMaterial ? 1 : 0;
+  Table<Law> table("pair_lanes_test::table", count, count);
   auto host = Kokkos::create_mirror_view(table);
-  for (int a = 0; a < materials; ++a)
-    for (int b = 0; b < materials; ++b)
-      host(a, b) = Law::pair(m[a], m[b], false);
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b < count; ++b)
+      host(a, b) = Law::pair(m[first + a], m[first + b], false);
   Kokkos::deep_copy(table, host);
   return table;
 }
@@ -135,7 +140,7 @@ template <class Law> std::vector<Expected> one_by_one(const Bed& bed, const Tabl
     e.force = Law::update(st, k, params(mat(a), mat(b)));
     e.shear = st.shear;
     e.torque = math::cross(k.normal, e.force.force);
-    e.undamped = mat(a) == 0 && mat(b) == 0;
+    e.undamped = !has_dashpots(params(mat(a), mat(b)));
     out.push_back(e);
   }
   return out;
@@ -183,9 +188,10 @@ void expect_lanes_equal_one_by_one(const Evaluate& evaluate, int materials = 2) 
     StateView state;
     Lanes lanes = in_lanes(bed, state);
     evaluate(lanes, bed.balls, state, materials);
-    int sliding = 0;
+    int sliding = 0, undamped = 0;
     for (int l = 0; l < lanes.count; ++l) {
       const Expected& e = want[l];
+      undamped += e.undamped ? 1 : 0;
       const double got[] = {lanes.fx[l],           lanes.fy[l],      lanes.fz[l],
                             lanes.tx[l],           lanes.ty[l],      lanes.tz[l],
                             lanes.half_overlap[l], lanes.lever_a[l], lanes.lever_b[l],
@@ -202,7 +208,10 @@ void expect_lanes_equal_one_by_one(const Evaluate& evaluate, int materials = 2) 
       if (e.undamped && std::fabs(math::norm(shear) / (0.5 * e.force.normal) - 1.0) < 1e-12)
         ++sliding;
     }
-    EXPECT_GT(sliding, 0) << "seed " << seed << ": the bed must have sliding contacts";
+    // Sliding is recognised on undamped contacts only (a dashpot adds to the normal force).
+    if (undamped > 0) {
+      EXPECT_GT(sliding, 0) << "seed " << seed << ": the bed must have sliding contacts";
+    }
     EXPECT_LT(sliding, lanes.count) << "seed " << seed << ": and sticking ones";
   }
 }
@@ -223,6 +232,12 @@ TEST(PairLanes, LinearBatchEqualsContactByContact) {
 TEST(PairLanes, OneMaterialBatchEqualsContactByContact) {
   expect_lanes_equal_one_by_one<HertzMindlinLaw>(evaluate_dispatched<HertzMindlinLaw>, 1);
   expect_lanes_equal_one_by_one<LinearLaw>(evaluate_dispatched<LinearLaw>, 1);
+}
+
+TEST(PairLanes, OneDampedMaterialBatchEqualsContactByContact) {
+  expect_lanes_equal_one_by_one<HertzMindlinLaw>(evaluate_dispatched<HertzMindlinLaw>,
+                                                 kOneDampedMaterial);
+  expect_lanes_equal_one_by_one<LinearLaw>(evaluate_dispatched<LinearLaw>, kOneDampedMaterial);
 }
 
 #if defined(MIXDEM_AVX2_LANES)
