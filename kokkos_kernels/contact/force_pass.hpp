@@ -33,7 +33,7 @@ struct WallContacts {
 using WallView = Kokkos::View<WallGeometry*, ExecSpace>;
 
 // The walk asks for the position of the partner this many owned entries ahead (about 8 balls;
-// 8 and 16 balls measured alike, bench/README.md, "Eighth session").
+// 12 and 32 entries measured slower, bench/README.md, "Tenth session").
 constexpr int kPrefetchEntries = 20;
 
 template <class Law> struct ForcePass {
@@ -147,7 +147,7 @@ template <class Law> struct ForcePass {
         const bool touching = dist2 < (ra + rb) * (ra + rb);
         if (!touching & (active(e) != 0)) { // the contact has just ended
           for (int s = 0; s < Law::state_size; ++s)
-            list.state(e, s) = 0.0;
+            history(e, s) = 0.0;
           active(e) = 0;
           list.normal_force(e) = 0.0;
         }
