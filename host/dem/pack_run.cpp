@@ -48,15 +48,16 @@ std::string duration_text(double s) {
 class ProgressLine {
 public:
   explicit ProgressLine(bool enabled) : m_enabled(enabled), m_tty(isatty(fileno(stderr)) != 0) {}
-  void update(const Progress& p, std::optional<long> max_cycles) {
+  // The run goes on in pieces (snapshots, checks, stages), so the limits are the deck's, not
+  // the piece's that Progress::eta_s refers to.
+  void update(const Progress& p, std::optional<long> max_cycles,
+              std::optional<double> wall_seconds_left) {
     if (!m_enabled) return;
     const double since = seconds_since(m_last);
     if (m_shown && since < (m_tty ? 0.5 : 5.0)) return;
     m_last = Clock::now();
     m_shown = true;
-    const double eta = max_cycles && p.cycles_per_s > 0
-                           ? static_cast<double>(*max_cycles - p.cycle) / p.cycles_per_s
-                           : p.eta_s;
+    const double eta = run_eta_seconds(p.cycle, p.cycles_per_s, max_cycles, wall_seconds_left);
     const std::string line =
         fmt::format("cycle {:>9}  {:>8.0f} cycles/s  unbalanced ratio {:9.3e}  ETA {}", p.cycle,
                     p.cycles_per_s, p.unbalanced_ratio, duration_text(eta));
@@ -71,6 +72,22 @@ private:
   bool m_shown = false;
   Clock::time_point m_last = Clock::now();
 };
+
+} // namespace
+
+double run_eta_seconds(long cycle, double cycles_per_s, std::optional<long> max_cycles,
+                       std::optional<double> wall_seconds_left) {
+  double eta = -1.0;
+  if (max_cycles && cycles_per_s > 0.0)
+    eta = static_cast<double>(*max_cycles - cycle) / cycles_per_s;
+  if (wall_seconds_left) {
+    const double wall = std::max(0.0, *wall_seconds_left);
+    eta = eta < 0.0 ? wall : std::min(eta, wall);
+  }
+  return eta;
+}
+
+namespace {
 
 nlohmann::json vec_json(const math::Vec3& v) {
   return {v.x, v.y, v.z};
@@ -242,8 +259,12 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
         }
       }
       const Clock::time_point run_start = Clock::now();
-      const RunReport r =
-          sim->run(l, [&](const Progress& p) { progress.update(p, deck.limits.max_cycles); });
+      const RunReport r = sim->run(l, [&](const Progress& p) {
+        std::optional<double> wall_left;
+        if (deck.limits.max_wall_seconds)
+          wall_left = *deck.limits.max_wall_seconds - seconds_since(start);
+        progress.update(p, deck.limits.max_cycles, wall_left);
+      });
       run_s += seconds_since(run_start);
       const Clock::time_point out_start = Clock::now();
       if (sim->cycle_count() == snap_at) snapshot(fmt::format("snapshot_{:09d}", snap_at));

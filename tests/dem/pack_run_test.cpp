@@ -246,3 +246,13 @@ TEST(PackRun, RestartInsideTheDepositionStageContinuesBitIdentically) {
   EXPECT_NE(data_lines(s.dir / "straight" / "particles.csv"),
             data_lines(s.dir / "plain" / "particles.csv"));
 }
+
+TEST(PackRun, EtaIsTheEarlierOfTheCycleAndWallClockLimits) {
+  // 100 cycles/s at cycle 1000: 2000000 cycles would take 5.5 h, a 10-minute budget ends first.
+  EXPECT_DOUBLE_EQ(run_eta_seconds(1000, 100.0, 2000000L, 600.0), 600.0);
+  EXPECT_DOUBLE_EQ(run_eta_seconds(1000, 100.0, 2000L, 600.0), 10.0);
+  EXPECT_DOUBLE_EQ(run_eta_seconds(1000, 100.0, 2000L, std::nullopt), 10.0);
+  EXPECT_DOUBLE_EQ(run_eta_seconds(1000, 0.0, 2000L, 30.0), 30.0);          // rate not known yet
+  EXPECT_DOUBLE_EQ(run_eta_seconds(1000, 100.0, std::nullopt, -5.0), 0.0);  // budget spent
+  EXPECT_LT(run_eta_seconds(1000, 100.0, std::nullopt, std::nullopt), 0.0); // equilibrium only
+}
