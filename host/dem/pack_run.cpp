@@ -73,22 +73,6 @@ private:
   Clock::time_point m_last = Clock::now();
 };
 
-} // namespace
-
-double run_eta_seconds(long cycle, double cycles_per_s, std::optional<long> max_cycles,
-                       std::optional<double> wall_seconds_left) {
-  double eta = -1.0;
-  if (max_cycles && cycles_per_s > 0.0)
-    eta = static_cast<double>(*max_cycles - cycle) / cycles_per_s;
-  if (wall_seconds_left) {
-    const double wall = std::max(0.0, *wall_seconds_left);
-    eta = eta < 0.0 ? wall : std::min(eta, wall);
-  }
-  return eta;
-}
-
-namespace {
-
 nlohmann::json vec_json(const math::Vec3& v) {
   return {v.x, v.y, v.z};
 }

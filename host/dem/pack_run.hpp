@@ -37,11 +37,6 @@ PackResult run_angularity_study(const PackDeck& deck, const PackRunOptions& opti
 // name without extension.
 std::filesystem::path pack_output_directory(const PackDeck& deck, const PackRunOptions& options);
 
-// The progress line's ETA: seconds to the cycle limit at `cycles_per_s` or to the end of the
-// wall-clock budget, whichever comes first; negative when neither is known.
-double run_eta_seconds(long cycle, double cycles_per_s, std::optional<long> max_cycles,
-                       std::optional<double> wall_seconds_left);
-
 // Measurements of a configuration in the deck's box (used on the final bed).
 nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& particles,
                            const std::vector<ContactRecord>& contacts);

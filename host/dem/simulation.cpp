@@ -677,6 +677,18 @@ double Simulation::unbalanced_ratio(UnbalancedMeasure measure) const {
          (contact / (0.5 * static_cast<double>(ends)));
 }
 
+double run_eta_seconds(long cycle, double cycles_per_s, std::optional<long> max_cycles,
+                       std::optional<double> wall_seconds_left) {
+  double eta = -1.0;
+  if (max_cycles && cycles_per_s > 0.0)
+    eta = static_cast<double>(*max_cycles - cycle) / cycles_per_s;
+  if (wall_seconds_left) {
+    const double wall = std::max(0.0, *wall_seconds_left);
+    eta = eta < 0.0 ? wall : std::min(eta, wall);
+  }
+  return eta;
+}
+
 RunReport Simulation::run(const RunLimits& limits,
                           const std::function<void(const Progress&)>& on_progress) {
   if (!limits.max_cycles && !limits.max_wall_seconds && !limits.unbalanced_ratio)
@@ -706,12 +718,10 @@ RunReport Simulation::run(const RunLimits& limits,
     ratio = unbalanced_ratio(limits.measure);
     const double rate = seconds > 0.0 ? total / seconds : 0.0;
     if (on_progress) {
-      double eta = -1.0;
-      if (limits.max_cycles && rate > 0.0) eta = (*limits.max_cycles - total) / rate;
-      if (limits.max_wall_seconds)
-        eta = eta < 0.0 ? *limits.max_wall_seconds - seconds
-                        : std::min(eta, *limits.max_wall_seconds - seconds);
-      on_progress({m_engine->cycle, rate, ratio, eta, m_engine->time});
+      std::optional<double> wall_left;
+      if (limits.max_wall_seconds) wall_left = *limits.max_wall_seconds - seconds;
+      on_progress({m_engine->cycle, rate, ratio,
+                   run_eta_seconds(total, rate, limits.max_cycles, wall_left), m_engine->time});
     }
     bool stop = false;
     if (limits.unbalanced_ratio && ratio <= *limits.unbalanced_ratio) {

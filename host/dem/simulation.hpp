@@ -37,6 +37,12 @@ struct Progress {
   double simulated_time;
 };
 
+// Seconds to the cycle limit at `cycles_per_s` or to the end of the wall-clock budget, whichever
+// comes first; negative when neither is known (Progress::eta_s; the pack progress line applies it
+// to the deck's limits, since it runs the deck in pieces).
+double run_eta_seconds(long cycle, double cycles_per_s, std::optional<long> max_cycles,
+                       std::optional<double> wall_seconds_left);
+
 struct RunReport {
   StopReason reason;
   long cycles; // cycles done by this run() call
