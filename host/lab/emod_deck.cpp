@@ -7,7 +7,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <utility>
 #include <variant>
 
 namespace mixdem::lab {
@@ -15,6 +18,12 @@ namespace mixdem::lab {
 namespace {
 
 using Dim = math::units::Dimension;
+
+std::string beside_deck(const std::string& deck_file, const std::string& path) {
+  std::filesystem::path p = path;
+  if (p.is_relative()) p = std::filesystem::path(deck_file).parent_path() / p;
+  return p.lexically_normal().string();
+}
 
 MasticAtTemperature read_mastic(const io::DeckTable& t) {
   MasticAtTemperature m;
@@ -54,6 +63,13 @@ EmodDeck load_emod_deck(const std::string& path) {
   if (e.analysed_cycles < 1 || e.analysed_cycles >= e.cycles)
     throw t.error("analysed_cycles", fmt::format("must lie in [1, cycles - 1] = [1, {}], got {}",
                                                  e.cycles - 1, e.analysed_cycles));
+  const std::string counts = t.string_or("cycle_counts", "seed");
+  if (counts != "seed" && counts != "aashto_t342")
+    throw t.error("cycle_counts", fmt::format("'{}' is not seed | aashto_t342", counts));
+  e.aashto_cycles = counts == "aashto_t342";
+  if (e.aashto_cycles)
+    for (double f : e.frequencies_hz)
+      cycles_at(e, f); // refused here, before anything runs
   e.samples_per_cycle = static_cast<int>(t.integer_or("samples_per_cycle", e.samples_per_cycle));
   if (e.samples_per_cycle < 16 || e.samples_per_cycle > 10000)
     throw t.error("samples_per_cycle",
@@ -81,6 +97,27 @@ EmodDeck load_emod_deck(const std::string& path) {
       if (std::fabs(e.temperatures[k].temperature_k - e.temperatures.back().temperature_k) < 0.01)
         throw m.error("temperature", "a second [[emod.temperature]] at the same temperature");
   }
+  // [emod] parameters: a file of [[emod.temperature]] tables (`mixdem emod calibrate` writes
+  // one) replacing the deck's at the same temperature and adding the others.
+  if (t.has("parameters")) {
+    const std::string file = beside_deck(path, t.string("parameters"));
+    if (!std::filesystem::is_regular_file(file))
+      throw t.error("parameters", fmt::format("cannot read '{}'", file));
+    const io::DeckTable other = io::parse_deck(mix::read_text_file(file), file);
+    for (const io::DeckTable& m : other.table("emod").tables("temperature")) {
+      const MasticAtTemperature read = read_mastic(m);
+      const auto same = std::find_if(e.temperatures.begin(), e.temperatures.end(), [&](auto& x) {
+        return std::fabs(x.temperature_k - read.temperature_k) < 0.01;
+      });
+      if (same == e.temperatures.end())
+        e.temperatures.push_back(read);
+      else
+        *same = read;
+    }
+    other.finish();
+  }
+  if (t.has("calibration_data"))
+    e.calibration_data = beside_deck(path, t.string("calibration_data"));
   if (e.temperatures.empty())
     throw t.error("temperature", "the deck has no [[emod.temperature]] (mastic parameters)");
   e.output_directory = d.specimen.output_directory;
@@ -91,6 +128,19 @@ EmodDeck load_emod_deck(const std::string& path) {
 SpecimenDeck load_any_specimen_deck(const std::string& path) {
   const io::DeckTable root = io::parse_deck(mix::read_text_file(path), path);
   return root.has("emod") ? load_emod_deck(path).specimen : load_specimen_deck(path);
+}
+
+CycleCount cycles_at(const EmodSpec& e, double frequency_hz) {
+  if (!e.aashto_cycles) return {e.cycles, e.analysed_cycles};
+  // AASHTO T 342 (Table 2 of the 2011 edition): cycles per frequency of the test sequence.
+  static const std::pair<double, int> t342[] = {{25.0, 200}, {10.0, 200}, {5.0, 100},
+                                                {1.0, 20},   {0.5, 15},   {0.1, 15}};
+  for (const auto& [f, n] : t342)
+    if (std::fabs(frequency_hz - f) <= 1e-9 * f) return {n, 5};
+  throw InputError("emod.cycle_counts",
+                   fmt::format("aashto_t342 has cycle counts for 25, 10, 5, 1, 0.5 and 0.1 Hz "
+                               "only, not {:g} Hz",
+                               frequency_hz));
 }
 
 const MasticAtTemperature& mastic_at(const EmodSpec& e, double temperature_k,

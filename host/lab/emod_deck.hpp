@@ -26,6 +26,7 @@ struct EmodSpec {
   std::vector<MasticAtTemperature> temperatures;
   double strain_amplitude = 100e-6;
   int cycles = 20, analysed_cycles = 10;
+  bool aashto_cycles = false; // cycle_counts = "aashto_t342": per-frequency counts instead
   int samples_per_cycle = 100;
   double seating_stress = 10e3; // Pa
   // s f stays below the specimen's first axial natural frequency over this margin.
@@ -37,6 +38,9 @@ struct EmodSpec {
   // compliance; the compaction's softer grains only set the packing.
   double aggregate_modulus = 30e9;
   std::string output_directory; // [output] directory; "" = the deck's stem
+  // `mixdem emod calibrate`'s measurements (temperature_f, frequency_hz, e_star_mpa,
+  // phase_angle_deg), relative to the deck's folder; "" when the deck names none.
+  std::string calibration_data;
 };
 
 struct EmodDeck {
@@ -48,6 +52,16 @@ EmodDeck load_emod_deck(const std::string& path);
 
 // The specimen of a specimen deck or of an emod deck (whose [emod] is checked too).
 SpecimenDeck load_any_specimen_deck(const std::string& path);
+
+struct CycleCount {
+  int cycles = 0, analysed = 0;
+};
+
+// Loading and analysed cycles at `frequency_hz`: the deck's cycles / analysed_cycles (seed 9.5:
+// 20 and the last 10), or with cycle_counts = "aashto_t342" the counts of AASHTO T 342 (25 and
+// 10 Hz: 200, 5 Hz: 100, 1 Hz: 20, 0.5 and 0.1 Hz: 15), the last 5 analysed. InputError naming
+// emod.cycle_counts for a frequency that standard has no count for.
+CycleCount cycles_at(const EmodSpec& e, double frequency_hz);
 
 // The condition's mastic, or InputError naming `key` when the deck has no parameters there.
 const MasticAtTemperature& mastic_at(const EmodSpec& e, double temperature_k,

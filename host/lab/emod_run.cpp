@@ -4,6 +4,7 @@
 #include "host/io/atomic_file.hpp"
 #include "host/io/hdf5_file.hpp"
 #include "host/io/line_plot.hpp"
+#include "host/lab/specimen_fingerprint.hpp"
 #include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
@@ -40,13 +41,43 @@ dem::BurgersLaw::Pair scaled_dashpots(dem::BurgersLaw::Pair p, double s) {
   return p;
 }
 
-// The mastic between aggregate pebbles: Burger's, dashpots divided by s; no gravity (the
-// unstressed mastic would creep under the specimen's weight, a drift the AMPT does not see), no
-// local damping (it would add to the phase angle), true masses.
+// An aggregate-wall contact that starts stress-free at the compaction's overlap and then acts as
+// the PFC linear spring of the two entities in series at the mean pebble radius (linear_law.hpp:
+// k_n = 4 E R per entity, k_s = k_n 2 (1 - nu) / (2 - nu)), with no tension (the platens are not
+// glued): a Burger's element whose dashpots and Kelvin spring are too stiff to matter (their
+// compliance is below 3e-9 of the spring's at 0.1 Hz), the incremental form giving the relaxed
+// start. The specimen's ends then keep every pebble the compaction pressed against them,
+// unstressed, as a saw-cut face seated on a platen.
+dem::BurgersLaw::Pair relaxed_wall_spring(const dem::Material& aggregate, const dem::Material& wall,
+                                          double aggregate_modulus, double r_mean) {
+  const auto ratio = [](const dem::Material& m) {
+    return 2.0 * (1.0 - m.poisson_ratio) / (2.0 - m.poisson_ratio);
+  };
+  const double kn = 4.0 * r_mean / (1.0 / aggregate_modulus + 1.0 / wall.young_modulus);
+  const double ks =
+      4.0 * r_mean /
+      (1.0 / (aggregate_modulus * ratio(aggregate)) + 1.0 / (wall.young_modulus * ratio(wall)));
+  const auto elastic = [](double k) {
+    constexpr double stiff = 1e9, seconds = 1e9; // Kelvin spring 1e9 k; Maxwell dashpot 1e9 s k
+    return dem::BurgersElement{k, k * seconds, k * stiff, k * stiff * 1e-3};
+  };
+  dem::BurgersLaw::Pair p;
+  p.normal = elastic(kn);
+  p.shear = elastic(ks);
+  p.friction = std::min(aggregate.friction, wall.friction);
+  p.tension = 0.0;
+  return p;
+}
+
+// The mastic between aggregate pebbles: Burger's, dashpots divided by s; every contact, the
+// mastic's and the walls', starts stress-free in the compacted geometry (the films bonded in the
+// relaxed state), so the test starts at rest and the seating servo sets the mean stress; no gravity
+// (the unstressed mastic would creep under the specimen's weight, a drift the AMPT does not see),
+// no local damping (it would add to the phase angle), true masses.
 dem::Model test_model(const dem::Model& specimen, int aggregate, const dem::BurgersLaw::Pair& p,
-                      const std::vector<dem::Wall>& walls, const EmodSpec& e) {
+                      const std::vector<dem::Wall>& walls, const EmodSpec& e, double r_mean) {
   dem::Model m = specimen;
-  m.law = dem::ContactLaw::Linear;
+  m.law = dem::ContactLaw::Linear; // no pair is left to it: all are below
   m.materials[aggregate].young_modulus = e.aggregate_modulus;
   const std::optional<int> side_material = e.side_material;
   m.walls = walls;
@@ -59,16 +90,23 @@ dem::Model test_model(const dem::Model& specimen, int aggregate, const dem::Burg
   m.density_scaling = false;
   m.contact_stiffness_scaling = false;
   m.time_step.reset();
+  m.pair_laws.clear();
   dem::PairLaw mastic;
   mastic.material_a = mastic.material_b = aggregate;
   mastic.law = dem::ContactLaw::Burgers;
   mastic.parameters = p;
-  m.pair_laws.erase(std::remove_if(m.pair_laws.begin(), m.pair_laws.end(),
-                                   [&](const dem::PairLaw& q) {
-                                     return q.material_a == aggregate && q.material_b == aggregate;
-                                   }),
-                    m.pair_laws.end());
   m.pair_laws.push_back(mastic);
+  // Every other material may be a wall's (the specimen's balls are all aggregate).
+  for (int w = 0; w < static_cast<int>(m.materials.size()); ++w) {
+    if (w == aggregate) continue;
+    dem::PairLaw spring;
+    spring.material_a = aggregate;
+    spring.material_b = w;
+    spring.law = dem::ContactLaw::Burgers;
+    spring.parameters =
+        relaxed_wall_spring(m.materials[aggregate], m.materials[w], e.aggregate_modulus, r_mean);
+    m.pair_laws.push_back(spring);
+  }
   return m;
 }
 
@@ -111,7 +149,7 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
               : std::max(1.0, r.natural_frequency_hz / (e.quasi_static_margin * c.frequency_hz));
   const int aggregate = deck.specimen.specimen.aggregate_material;
   dem::Simulation sim(test_model(specimen.model(), aggregate,
-                                 scaled_dashpots(mastic.burgers, r.time_scale), walls, e),
+                                 scaled_dashpots(mastic.burgers, r.time_scale), walls, e, r_mean),
                       particles);
   r.time_step = sim.time_step();
   const double f = c.frequency_hz * r.time_scale; // scaled loading frequency
@@ -130,31 +168,36 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
     sim.cycle(chunk);
   };
   const Clock::time_point start = Clock::now();
-  // Rest, platens held: the aggregate-wall springs start from the compaction's overlaps and
-  // would ring through the undamped test; one loading period with local damping settles them.
-  sim.set_local_damping(0.7);
-  for (int k = 0; k < e.samples_per_cycle; ++k)
-    drive(platen_gap(sim.walls()));
-  sim.set_local_damping(0.0);
-  // Seating: closing at the sinusoid's peak strain rate until the platens carry the seating
-  // stress (seed 9.5: "a small contact load ... to ensure the loading plate had seated").
-  const double rate = e.strain_amplitude * omega * height * chunk_time;
-  for (;;) {
+  // Seating (seed 9.5: "a small contact load ... to ensure the loading plate had seated"): from
+  // the relaxed start the platens close at the sinusoid's peak strain rate until they carry the
+  // seating stress, then a servo holds it for one loading period while the mastic relaxes under
+  // it, each chunk closing half the stress error over the closure's secant modulus (at most the
+  // approach's step).
+  const auto mean_stress = [&]() {
     const auto [top, bottom] = stresses();
-    if (0.5 * (top + bottom) >= e.seating_stress) break;
+    return 0.5 * (top + bottom);
+  };
+  const double rate = e.strain_amplitude * omega * height * chunk_time;
+  while (mean_stress() < e.seating_stress) {
     if (height - platen_gap(sim.walls()) > 0.01 * height)
       throw NumericalError(fmt::format(
           "{}: the platens closed 1 % of the height without reaching the seating stress {:g} kPa "
           "(now {:.3g} kPa)",
-          label(c), e.seating_stress * 1e-3, 0.5 * (top + bottom) * 1e-3));
+          label(c), e.seating_stress * 1e-3, mean_stress() * 1e-3));
     drive(platen_gap(sim.walls()) - rate);
   }
-  r.seating_stress = 0.5 * (stresses().first + stresses().second);
+  const double secant = mean_stress() * height / (height - platen_gap(sim.walls()));
+  for (int k = 0; k < e.samples_per_cycle; ++k) {
+    const double close = 0.5 * (e.seating_stress - mean_stress()) / secant * height;
+    drive(platen_gap(sim.walls()) - std::clamp(close, -rate, rate));
+  }
+  r.seating_stress = mean_stress();
   const double seated = platen_gap(sim.walls());
   const double t0 = sim.time();
-  const long samples = static_cast<long>(e.cycles) * e.samples_per_cycle;
+  const CycleCount n = cycles_at(e, c.frequency_hz);
+  const long samples = static_cast<long>(n.cycles) * e.samples_per_cycle;
   double ke_max = 0.0;
-  const double analysis_from = (e.cycles - e.analysed_cycles) / f;
+  const double analysis_from = (n.cycles - n.analysed) / f;
   for (long k = 1; k <= samples; ++k) {
     const double t = static_cast<double>(k) * chunk_time;
     // Haversine strain, compressive throughout: eps0 (1 - cos omega t).
@@ -170,7 +213,7 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   r.particle_steps_per_s =
       static_cast<double>(particles.size()) * static_cast<double>(r.steps) / std::max(wall, 1e-9);
-  r.analysis = analyse_emod(r.history, c.frequency_hz, e.analysed_cycles);
+  r.analysis = analyse_emod(r.history, c.frequency_hz, n.analysed);
   const double strain_energy =
       0.5 * r.analysis.stress_amplitude * r.analysis.strain_amplitude * area * height;
   r.kinetic_to_strain_energy = ke_max / strain_energy;
@@ -277,7 +320,33 @@ bool same_condition(const nlohmann::json& r, const EmodCondition& c) {
          std::fabs(r["frequency_hz"].get<double>() - c.frequency_hz) < 1e-9 * c.frequency_hz;
 }
 
+// A saved specimen serves only the deck that made it: its results.json keeps the fingerprint of
+// the specimen's keys (specimen_fingerprint.hpp). Anything else is refused, not rebuilt: the
+// conditions kept beside it were measured on the old specimen.
+void require_same_specimen(const std::filesystem::path& specimen_dir, const SpecimenDeck& deck) {
+  std::ifstream in(specimen_dir / "results.json");
+  const nlohmann::json made = nlohmann::json::parse(in, nullptr, false);
+  const bool same = !made.is_discarded() && made.contains("specimen_fingerprint") &&
+                    made["specimen_fingerprint"] == specimen_fingerprint(deck.text);
+  if (!same)
+    throw InputError("output.directory",
+                     fmt::format("the specimen saved in '{}' was not made from this deck's "
+                                 "specimen keys; delete that folder (and the results beside it) "
+                                 "or choose another output directory",
+                                 specimen_dir.string()));
+}
+
 } // namespace
+
+dem::Simulation saved_specimen(const EmodDeck& deck, const std::filesystem::path& dir) {
+  const std::filesystem::path folder = dir / "specimen";
+  // The specimen's results.json is written last: without it the specimen is made (again).
+  if (std::filesystem::exists(folder / "results.json"))
+    require_same_specimen(folder, deck.specimen);
+  else
+    run_specimen(deck.specimen, {folder.string()});
+  return dem::Simulation::restart((folder / "checkpoint.h5").string());
+}
 
 EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
   std::vector<EmodCondition> conditions = options.conditions;
@@ -285,16 +354,15 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
     for (const MasticAtTemperature& m : deck.emod.temperatures)
       for (double f : deck.emod.frequencies_hz)
         conditions.push_back({m.temperature_k, f});
-  for (const EmodCondition& c : conditions)
-    mastic_at(deck.emod, c.temperature_k, "--temperature"); // refused before anything runs
+  for (const EmodCondition& c : conditions) { // refused before anything runs
+    mastic_at(deck.emod, c.temperature_k, "--temperature");
+    cycles_at(deck.emod, c.frequency_hz);
+  }
 
   namespace fs = std::filesystem;
-  SpecimenRunOptions so;
   const fs::path dir = specimen_output_directory(deck.specimen, {options.output_directory});
-  so.output_directory = (dir / "specimen").string();
   const fs::path checkpoint = dir / "specimen" / "checkpoint.h5";
-  if (!fs::exists(checkpoint)) run_specimen(deck.specimen, so);
-  const dem::Simulation specimen = dem::Simulation::restart(checkpoint.string());
+  const dem::Simulation specimen = saved_specimen(deck, dir);
 
   nlohmann::json j;
   j["mixdem_version"] = version_string;

@@ -50,6 +50,10 @@ struct ConditionResult {
 ConditionResult run_condition(const dem::Simulation& specimen, const EmodDeck& deck,
                               const EmodCondition& condition);
 
+// The specimen of <dir>/specimen, made there first when absent; InputError naming
+// output.directory when it was made from other specimen keys (specimen_fingerprint.hpp).
+dem::Simulation saved_specimen(const EmodDeck& deck, const std::filesystem::path& dir);
+
 struct EmodResult {
   nlohmann::json results; // also <output>/results.json; "results" lists the conditions
   std::string report;

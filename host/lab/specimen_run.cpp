@@ -3,6 +3,7 @@
 #include "host/dem/clump_deck.hpp"
 #include "host/dem/snapshot.hpp"
 #include "host/io/atomic_file.hpp"
+#include "host/lab/specimen_fingerprint.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
 
@@ -197,6 +198,7 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   j["deck_file"] = deck.file;
   j["deck"] = deck.text;
   j["title"] = deck.title;
+  j["specimen_fingerprint"] = specimen_fingerprint(deck.text);
   j["diameter_m"] = s.diameter;
   j["side_walls"] = s.sides;
   j["cross_section_m2"] = prism.area();

@@ -44,6 +44,18 @@ TEST(EmodRun, HalvingTheTimeScaleChangesTheModulusByLessThanOnePercentSlow) {
   // The imposed amplitude comes back from the platen gap.
   EXPECT_NEAR(b.analysis.strain_amplitude, 100e-6, 2e-6);
   EXPECT_DOUBLE_EQ(b.time_scale, 10.0);
+  // Seating: the test starts from the deck's seating stress (10 kPa, the servo's target; 10 %
+  // for the servo's last chunk), not from a compaction prestress, so the mean stress over the
+  // test stays within the seating stress plus a few stress amplitudes of the haversine.
+  for (const lab::ConditionResult* r : {&a, &b}) {
+    EXPECT_NEAR(r->seating_stress / 10e3, 1.0, 0.1);
+    const std::vector<double> stress = r->history.stress();
+    double mean = 0.0;
+    for (double x : stress)
+      mean += x / static_cast<double>(stress.size());
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(mean, 10e3 + 3.0 * r->analysis.stress_amplitude) << mean;
+  }
 }
 
 TEST(EmodRun, ResultsTableAndResumeSlow) {

@@ -1,5 +1,5 @@
 #pragma once
-// The tiny specimen deck of tests/lab/data with its library path made absolute and keys
+// The tiny specimen deck of tests/lab/data with its library and data paths made absolute and keys
 // replaced, written into a scratch folder.
 #include "tests/support/run_mixdem.hpp"
 #include "tests/support/text_edit.hpp"
@@ -11,8 +11,12 @@ namespace mixdem::test {
 
 inline std::string tiny_deck_text() {
   const std::string dir = std::string(MIXDEM_SOURCE_DIR);
-  return regex_replaced(slurp(dir + "/tests/lab/data/emod_tiny.toml"), "library = \"[^\"]*\"",
-                        "library = \"" + dir + "/inputs/clumps/library.toml\"");
+  const std::string text =
+      regex_replaced(slurp(dir + "/tests/lab/data/emod_tiny.toml"), "library = \"[^\"]*\"",
+                     "library = \"" + dir + "/inputs/clumps/library.toml\"");
+  return regex_replaced(text, "calibration_data = \"[^\"]*\"",
+                        "calibration_data = \"" + dir +
+                            "/inputs/mastercurve/table_9_3_estar.csv\"");
 }
 
 // Writes `text` to <dir>/deck.toml and returns the path.

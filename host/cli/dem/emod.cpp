@@ -1,16 +1,21 @@
 // `mixdem emod`: the dynamic modulus test on a virtual specimen (seed 9.5), |E*| and phase angle
 // at the deck's temperatures x frequencies or the subset given by --temperature / --frequency.
 #include "host/cli/commands_list.hpp"
+#include "host/cli/dem/emod_calibrate.hpp"
+#include "host/cli/master_curve_json.hpp"
 #include "host/cli/output.hpp"
+#include "host/cli/quantity_list.hpp"
 #include "host/dem/kokkos_session.hpp"
+#include "host/io/atomic_file.hpp"
+#include "host/lab/emod_master_curve.hpp"
 #include "host/lab/emod_run.hpp"
+#include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
 
 #include <fmt/format.h>
 
 #include <memory>
-#include <sstream>
 
 namespace mixdem::cli {
 
@@ -23,18 +28,6 @@ struct EmodOptions {
   std::string frequencies;
 };
 
-// "70F,100F" or "10Hz, 0.1Hz": each with its unit.
-std::vector<double> quantity_list(const std::string& text, math::units::Dimension dim,
-                                  const std::string& key) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    out.push_back(math::units::parse_quantity(item, dim, key));
-  if (out.empty()) throw InputError(key, "expected a value or a comma-separated list");
-  return out;
-}
-
 } // namespace
 
 Command register_emod(Subcommand app) {
@@ -46,13 +39,17 @@ Command register_emod(Subcommand app) {
               "Example: mixdem emod inputs/dem/emod_c1_small.toml --temperature 70F "
               "--frequency 10Hz");
   auto opts = std::make_shared<EmodOptions>();
-  sub.add_option("deck", opts->deck, "Emod deck (TOML)").required();
+  sub.add_option("deck", opts->deck, "Emod deck (TOML)");
   sub.add_option("--output", opts->output, "Output folder (default: the deck's [output])");
   sub.add_option("--temperature", opts->temperatures,
                  "Temperatures with their unit, comma-separated (default: every calibrated one)");
   sub.add_option("--frequency", opts->frequencies,
                  "Frequencies with their unit, comma-separated (default: the deck's)");
-  return {sub, [opts](const CliContext& ctx) {
+  const Command calibrate = register_emod_calibrate(sub);
+  return {sub, [opts, calibrate](const CliContext& ctx) {
+            if (calibrate.app.parsed()) return calibrate.run(ctx);
+            if (opts->deck.empty())
+              throw InputError("deck", "the emod deck is required: mixdem emod deck.toml");
             const lab::EmodDeck deck = lab::load_emod_deck(opts->deck);
             std::vector<double> temps, freqs = deck.emod.frequencies_hz;
             if (!opts->temperatures.empty())
@@ -74,7 +71,23 @@ Command register_emod(Subcommand app) {
               for (double f : freqs)
                 o.conditions.push_back({t, f});
             dem::ensure_kokkos_initialized();
-            const lab::EmodResult r = lab::run_emod(deck, o);
+            lab::EmodResult r = lab::run_emod(deck, o);
+            // Master curves over every completed condition (this run's and earlier ones).
+            const std::filesystem::path dir =
+                lab::specimen_output_directory(deck.specimen, {opts->output});
+            const auto curves = lab::emod_master_curves(r.results["results"], dir / "master_curve");
+            r.results["master_curve"] = nullptr;
+            if (!curves) {
+              r.report += "master curves: need 7 or more conditions over two temperatures\n";
+            } else {
+              r.results["master_curve"] = {{"fit", mixture_fit_json(curves->fit)},
+                                           {"points", curves->points},
+                                           {"plots", curves->plots}};
+              io::write_file_atomically((dir / "master_curve.json").string(),
+                                        r.results["master_curve"].dump(2) + "\n");
+              r.report += fmt::format("master curves in {} (sigmoid + shift, log R2 {:.4f})\n",
+                                      (dir / "master_curve.json").string(), curves->fit.log_r2);
+            }
             print_result(ctx.json, r.results, r.report);
             return 0;
           }};

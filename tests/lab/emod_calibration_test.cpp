@@ -1,0 +1,67 @@
+#include "host/lab/emod_calibration.hpp"
+#include "host/lab/emod_run.hpp"
+#include "tests/lab/lab_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace mixdem;
+
+namespace {
+
+constexpr double kelvin_70f = (70.0 - 32.0) / 1.8 + 273.15;
+
+} // namespace
+
+TEST(EmodCalibration, FactorsScaleStiffnessesAndRelaxationTimes) {
+  dem::BurgersLaw::Pair p;
+  p.normal = {10.0, 20.0, 30.0, 40.0};
+  p.shear = {1.0, 2.0, 3.0, 4.0};
+  const dem::BurgersLaw::Pair q = lab::scaled_burgers(p, 3.0, 0.5);
+  // a = 3 on every constant, b = 0.5 more on the viscosities: relaxation times C/K halve.
+  EXPECT_DOUBLE_EQ(q.normal.maxwell_stiffness, 30.0);
+  EXPECT_DOUBLE_EQ(q.normal.maxwell_viscosity, 30.0);
+  EXPECT_DOUBLE_EQ(q.normal.kelvin_stiffness, 90.0);
+  EXPECT_DOUBLE_EQ(q.normal.kelvin_viscosity, 60.0);
+  EXPECT_DOUBLE_EQ(q.shear.maxwell_viscosity / q.shear.maxwell_stiffness,
+                   0.5 * p.shear.maxwell_viscosity / p.shear.maxwell_stiffness);
+}
+
+// The whole loop on the tiny specimen at 70 F against Table 9-3's 1 Hz point (1465 MPa, 36.3
+// deg). Loose bars for CI (5 % and 2 degrees, 6 tests: the 21-clump specimen's response is
+// coarse); the product's defaults are the 3 % and 1 degree.
+TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
+  test::TempDir dir("emod_calibration");
+  const std::string text =
+      test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
+                           "side_material = \"membrane\"\ntime_scale = 100");
+  const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, text));
+  const dem::Simulation specimen = lab::saved_specimen(deck, dir.path() + "/out");
+  // Table 9-3 at 70 F (the rows the seed publishes).
+  const std::vector<contact::DynamicModulus> measured{
+      {25.0, 5036e6, 28.9}, {1.0, 1465e6, 36.3}, {0.1, 472e6, 36.0}};
+  lab::CalibrationOptions o;
+  o.modulus_tolerance = 0.05;
+  o.phase_tolerance_deg = 2.0;
+  const lab::TemperatureCalibration c =
+      lab::calibrate_temperature(specimen, deck, kelvin_70f, measured, o);
+  ASSERT_TRUE(c.converged) << c.tests.size() << " tests, last " << c.tests.back().e_star * 1e-6
+                           << " MPa " << c.tests.back().phase_deg << " deg";
+  const lab::CalibrationTest& best = c.tests[c.best];
+  EXPECT_NEAR(best.e_star / 1465e6, 1.0, 0.05);
+  EXPECT_NEAR(best.phase_deg, 36.3, 2.0);
+  // The first test is the seed's start: eq. (9.7) on the macro fit, factors 1.
+  EXPECT_DOUBLE_EQ(c.tests.front().stiffness_factor, 1.0);
+  EXPECT_DOUBLE_EQ(c.tests.front().relaxation_factor, 1.0);
+  // The table reads back through [emod] parameters with the calibrated numbers.
+  const std::string table = dir.path() + "/calibration.toml";
+  std::ofstream(table) << lab::calibrated_toml({c}, 1.0);
+  const lab::EmodDeck again = lab::load_emod_deck(test::write_deck(
+      dir, test::regex_replaced(text, "side_material = \"membrane\"",
+                                "side_material = \"membrane\"\nparameters = \"" + table + "\"")));
+  const dem::BurgersLaw::Pair& read = lab::mastic_at(again.emod, kelvin_70f, "t").burgers;
+  EXPECT_NEAR(read.normal.maxwell_stiffness / c.calibrated.normal.maxwell_stiffness, 1.0, 1e-8);
+  EXPECT_NEAR(read.shear.kelvin_viscosity / c.calibrated.shear.kelvin_viscosity, 1.0, 1e-8);
+}
