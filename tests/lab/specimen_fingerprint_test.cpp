@@ -26,7 +26,9 @@ TEST(SpecimenFingerprint, OnlyTheSpecimensOwnKeysCount) {
   EXPECT_EQ(
       lab::specimen_fingerprint(edited("strain_amplitude = 100e-6", "strain_amplitude = 8e-5")),
       base);
-  EXPECT_EQ(lab::specimen_fingerprint(deck + "\n[output]\ndirectory = \"elsewhere\"\n"), base);
+  EXPECT_EQ(
+      lab::specimen_fingerprint(edited("directory = \"emod_tiny\"", "directory = \"elsewhere\"")),
+      base);
   // The clumps' seed, a material's modulus or the gradation make another specimen.
   EXPECT_NE(lab::specimen_fingerprint(edited("seed = 3", "seed = 4")), base);
   EXPECT_NE(lab::specimen_fingerprint(
