@@ -30,14 +30,19 @@ TEST(EmodCalibration, FactorsScaleStiffnessesAndRelaxationTimes) {
 }
 
 // The whole loop on the tiny specimen at 70 F against Table 9-3's 1 Hz point (1465 MPa, 36.3
-// deg). Loose bars for CI (5 % and 2 degrees, 6 tests: the 21-clump specimen's response is
+// deg). Loose bars for CI (5 % and 2 degrees, 5 tests: the 20-clump specimen's response is
 // coarse); the product's defaults are the 3 % and 1 degree.
 TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   test::TempDir dir("emod_calibration");
   const std::string text =
       test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
-                           "side_material = \"membrane\"\ntime_scale = 100");
-  const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, text));
+                           "side_material = \"membrane\"\ntime_scale = 300");
+  // 3 cycles, the last 2 analysed, at s f = 300 Hz (the tiny specimen's first mode is ~20 kHz):
+  // the cheapest test the analysis accepts, so the loop fits in CI.
+  const std::string cheap = test::regex_replaced(text, "cycles = 4\nanalysed_cycles = 2",
+                                                 "cycles = 3\nanalysed_cycles = 2");
+  ASSERT_NE(cheap, text);
+  const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, cheap));
   const dem::Simulation specimen = lab::saved_specimen(deck, dir.path() + "/out");
   // Table 9-3 at 70 F (the rows the seed publishes).
   const std::vector<contact::DynamicModulus> measured{
@@ -45,6 +50,7 @@ TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   lab::CalibrationOptions o;
   o.modulus_tolerance = 0.05;
   o.phase_tolerance_deg = 2.0;
+  o.max_tests = 5;
   const lab::TemperatureCalibration c =
       lab::calibrate_temperature(specimen, deck, kelvin_70f, measured, o);
   ASSERT_TRUE(c.converged) << c.tests.size() << " tests, last " << c.tests.back().e_star * 1e-6
@@ -59,7 +65,7 @@ TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   const std::string table = dir.path() + "/calibration.toml";
   std::ofstream(table) << lab::calibrated_toml({c}, 1.0);
   const lab::EmodDeck again = lab::load_emod_deck(test::write_deck(
-      dir, test::regex_replaced(text, "side_material = \"membrane\"",
+      dir, test::regex_replaced(cheap, "side_material = \"membrane\"",
                                 "side_material = \"membrane\"\nparameters = \"" + table + "\"")));
   const dem::BurgersLaw::Pair& read = lab::mastic_at(again.emod, kelvin_70f, "t").burgers;
   EXPECT_NEAR(read.normal.maxwell_stiffness / c.calibrated.normal.maxwell_stiffness, 1.0, 1e-8);
