@@ -54,10 +54,11 @@ TEST(LabCli, EmodStoppedBySignalKeepsItsCompletedConditionsSlow) {
                            out + "' --temperature 70F --frequency 10Hz,5Hz";
   // SIGTERM once the first condition is in the results table, while the second one runs.
   const std::string script = emod + " > /dev/null 2>&1 & pid=$!; n=0; while [ ! -e '" + out +
-                             "/results.json' ] && [ $n -lt 6000 ]; do sleep 0.02; n=$((n+1)); "
+                             "/results.json' ] && [ $n -lt 60000 ]; do sleep 0.02; n=$((n+1)); "
                              "done; kill -TERM $pid; wait $pid; echo $? > '" +
                              dir.file("status") + "'";
   ASSERT_EQ(std::system(script.c_str()), 0);
+  ASSERT_TRUE(fs::exists(out + "/results.json")) << "no condition finished before the signal";
   EXPECT_EQ(test::slurp(dir.file("status")), "143\n"); // 128 + SIGTERM: stopped mid-condition
   const nlohmann::json kept = test::parse_json(test::slurp(out + "/results.json"));
   ASSERT_EQ(kept["results"].size(), 1u);
