@@ -104,11 +104,12 @@ void check_stages_fit(const FvDeck& d) {
     for (const SizeFraction& f : d.stages.front().fractions)
       basic += static_cast<double>(ball_count(f)) * mean_ball_volume(f.min_radius, f.max_radius);
     const double lowest = basic / (floor_area * densest_solid_fraction);
-    if (2.0 * radius > std::min({box.x, box.y, lowest}))
+    if (2.0 * (radius + d.sphere_clearance) > std::min({box.x, box.y, lowest}))
       throw InputError("measure.random_radius",
-                       fmt::format("spheres of radius {:g} m do not fit in the basic bed (at "
-                                   "least {:.4g} m high in a {:g} x {:g} m box)",
-                                   radius, lowest, box.x, box.y));
+                       fmt::format("spheres of radius {:g} m, {:g} m clear of the walls "
+                                   "(fv.sphere_clearance), do not fit in the basic bed (at least "
+                                   "{:.4g} m high in a {:g} x {:g} m box)",
+                                   radius, d.sphere_clearance, lowest, box.x, box.y));
   }
 }
 
@@ -143,6 +144,10 @@ FvDeck parse_fv_deck(const std::string& text, const std::string& name) {
       either(fv, "porosity", "spheres", "bulk") == 0 ? FvPorosity::Spheres : FvPorosity::Bulk;
   d.bed_height = either(fv, "bed_height", "mean_top", "highest") == 0 ? BedHeightRule::MeanTop
                                                                       : BedHeightRule::Highest;
+  d.sphere_clearance = fv.optional_quantity("sphere_clearance", Dim::Length).value_or(0.0);
+  if (!(d.sphere_clearance >= 0.0 && d.sphere_clearance < 1e3))
+    throw fv.error("sphere_clearance",
+                   fmt::format("must be a length >= 0, got {:g} m", d.sphere_clearance));
   if (either(fv, "fines", "table", "fill") == 0) {
     d.fines_table = fines_table(fv, name);
     for (double s : d.sieves_mm)

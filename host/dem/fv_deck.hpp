@@ -48,6 +48,9 @@ struct FvDeck {
   double finest_sieve_mm = 0.0; // particles.smallest_sieve
   FvPorosity porosity = FvPorosity::Spheres;
   BedHeightRule bed_height = BedHeightRule::MeanTop;
+  // m: the measurement spheres keep this far from the side walls, the floor and the bed top, so
+  // that they sample the interior and not the looser layer a wall orders (Table 5-10's points).
+  double sphere_clearance = 0.0;
   // Below the finest simulated sieve: eq. (5.10) f_v = -1 (fill), or a table's values.
   std::optional<mix::FvTable> fines_table; // none: fill
   std::string table_name;

@@ -94,13 +94,15 @@ StageMeasure measure_stage(const FvDeck& d, std::size_t k, const fs::path& dir, 
   double sphere_mean = 0.0;
   const double radius = d.pack.measure.random_radius;
   if (d.pack.measure.random_count > 0) {
-    if (height < 2.0 * radius)
+    const double c = d.sphere_clearance;
+    if (height < 2.0 * (radius + c))
       throw InputError("measure.random_radius",
-                       fmt::format("spheres of radius {:g} m do not fit in stage {}'s {:.4g} m bed",
-                                   radius, k + 1, height));
+                       fmt::format("spheres of radius {:g} m, {:g} m clear of the floor and the "
+                                   "top, do not fit in stage {}'s {:.4g} m bed",
+                                   radius, c, k + 1, height));
     for (const MeasurementSphere& s :
-         random_measurement_spheres(d.pack.measure.random_count, radius, {0, 0, 0},
-                                    {box.x, box.y, height}, measure_seed)) {
+         random_measurement_spheres(d.pack.measure.random_count, radius, {c, c, c},
+                                    {box.x - c, box.y - c, height - c}, measure_seed)) {
       const double n = measure_porosity(bed, s).porosity;
       sphere_mean += n;
       spheres.push_back({{"centre_m", {s.centre.x, s.centre.y, s.centre.z}}, {"porosity", n}});
@@ -292,6 +294,7 @@ FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
   j["repeat"] = o.repeat;
   j["fv_porosity"] = d.porosity == FvPorosity::Spheres ? "spheres" : "bulk";
   j["bed_height_rule"] = d.bed_height == BedHeightRule::MeanTop ? "mean_top" : "highest";
+  j["sphere_clearance_m"] = d.sphere_clearance;
   j["fines_rule"] =
       d.fines_table ? "table " + d.fines_table->name() : std::string("fill (eq. 5.10)");
   j["repeats"] = nlohmann::json::array();

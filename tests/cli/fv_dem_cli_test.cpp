@@ -110,6 +110,29 @@ TEST(FvDemCli, StageFvIsEquation512OnTheBedsOwnPorosities) {
     EXPECT_TRUE(fs::exists(t.out + "/" + f)) << f;
 }
 
+// fv.sphere_clearance keeps every measurement sphere that far inside the side walls, the floor
+// and the bed height (the tiny deck: 2 mm, spheres of 6 mm in a 50 mm box).
+TEST(FvDemCli, MeasurementSpheresKeepTheirClearanceFromWallsFloorAndTop) {
+  const TinyRun& t = tiny_run();
+  ASSERT_EQ(t.first.status, 0) << t.first.err;
+  const nlohmann::json j = parse_json(t.first.out);
+  EXPECT_DOUBLE_EQ(j["sphere_clearance_m"].get<double>(), 0.002);
+  const double reach = 0.002 + 0.006; // clearance + sphere radius
+  for (const auto& stage : j["stages"]) {
+    const double top = stage["bed_height_mm"].get<double>() * 1e-3;
+    ASSERT_EQ(stage["measurement_spheres"].size(), 3u);
+    for (const auto& m : stage["measurement_spheres"]) {
+      const auto& c = m["centre_m"];
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_GE(c[a].get<double>(), reach);
+        EXPECT_LE(c[a].get<double>(), 0.05 - reach);
+      }
+      EXPECT_GE(c[2].get<double>(), reach);
+      EXPECT_LE(c[2].get<double>(), top - reach);
+    }
+  }
+}
+
 // Stage 2 starts from stage 1's compacted bed, ball for ball, with its own balls added.
 TEST(FvDemCli, StageContinuesFromThePreviousCompactedBed) {
   const TinyRun& t = tiny_run();
@@ -223,6 +246,8 @@ TEST(FvDemCli, BadDecksAreExit2AndWriteNothing) {
       {"fines = \"fill\"", "fines = \"table\"\nfines_table = \"t.toml\"", "", "no f_v for the"},
       {"fines = \"fill\"", "fines = \"fill\"\nporosity = \"lattice\"", "", "fv.porosity"},
       {"fines = \"fill\"", "fines = \"fill\"\nbogus = 1", "", "fv.bogus"},
+      {"sphere_clearance = \"2 mm\"", "sphere_clearance = \"-1 mm\"", "", "fv.sphere_clearance"},
+      {"sphere_clearance = \"2 mm\"", "sphere_clearance = \"20 mm\"", "", "random_radius"},
       {"random_radius = \"0.006 m\"", "random_radius = \"0.03 m\"", "", "random_radius"},
       {"seed = 7", "seed = 7", "--repeat 0", "--repeat"},
   };

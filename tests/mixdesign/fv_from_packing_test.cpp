@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace mixdem::mix;
 using mixdem::mix::test::input_error;
@@ -30,6 +31,44 @@ TEST(PackingFactors, SecondStageIsEquation58AndEquation512ReturnsItsPorosity) {
   // (2.3076923 - 1.6666667) / 0.5 = 1.2820513
   EXPECT_NEAR(f[1].fs, 1.2820513, 1e-7);
   EXPECT_NEAR(porosity_from_fv({f[0].fv, f[1].fv}, {va1, va2}), p2, 1e-14);
+}
+
+// Which fraction Table 5-3's DEM rows belong to (docs/seed-notes.md, "f_v from DEM packing"):
+// beds built from G1's DEM f_v with Table 5-9's volumes (bulk porosities by eq. 5.12) give back
+// those f_v, and f_s = 1 + f_v. Read as "the f_v at sieve d is the fraction retained on d"
+// (model 1 0.426, 2.36-4.75 mm 0.194, 1.18-2.36 mm -0.396), f_s is > 1 on 2.36 mm and < 1
+// below, as seed 5.3.5 says; the worksheet reading (0.426 for everything retained on 2.36 mm,
+// 0.194 for 1.18-2.36 mm) puts f_s > 1 below 2.36 mm, against it.
+TEST(PackingFactors, TableFiveThreeDemRowsAreTheFractionsRetainedOnEachSieve) {
+  const auto beds = [](const std::vector<double>& fv, const std::vector<double>& va) {
+    std::vector<PackingStage> st;
+    std::vector<double> f, v;
+    double solid = 0.0;
+    for (std::size_t k = 0; k < fv.size(); ++k) {
+      f.push_back(fv[k]);
+      v.push_back(va[k]);
+      solid += va[k];
+      const double p = porosity_from_fv(f, v);
+      st.push_back({va[k], solid / (1.0 - p), p});
+    }
+    return packing_factors(st);
+  };
+  // Table 5-9, mm3: model 1's three fractions, then 2.36-4.75 and 1.18-2.36 mm.
+  const double m1 = 1160242.0 + 2337546.0 + 5152839.0, a2 = 2900605.0, a3 = 1689176.0;
+  const std::vector<double> seed_fv = {0.426, 0.194, -0.396};
+  const auto retained = beds(seed_fv, {m1, a2, a3});
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(retained[k].fv, seed_fv[k], 1e-12);
+  EXPECT_NEAR(retained[1].fs, 1.194, 1e-12);
+  EXPECT_NEAR(retained[2].fs, 0.604, 1e-12);
+  EXPECT_GT(retained[1].fs, 1.0);
+  EXPECT_LT(retained[2].fs, 1.0);
+  // Model 1's bulk porosity 0.426 / 1.426 = 0.2987 (by hand), model 3's
+  // (0.426 m1 + 0.194 a2 - 0.396 a3) / (1.426 m1 + 1.194 a2 + 0.604 a3) = 0.2128.
+  EXPECT_NEAR(porosity_from_fv({0.426}, {m1}), 0.29874, 1e-5);
+  EXPECT_NEAR(porosity_from_fv({0.426, 0.194, -0.396}, {m1, a2, a3}), 0.21278, 1e-5);
+  const auto worksheet = beds({0.426, 0.194}, {m1 + a2, a3});
+  EXPECT_GT(worksheet[1].fs, 1.0); // 1.194 for 1.18-2.36 mm
 }
 
 // A stage that only fills voids leaves the total volume alone: f_v = -1 (eq. 5.10), f_s = 0.
