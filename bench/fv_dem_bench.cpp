@@ -73,10 +73,7 @@ void BM_FvDemQuick(benchmark::State& state) {
 BENCHMARK(BM_FvDemTiny)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_FvDemQuick)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
-int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
-}
+MIXDEM_KOKKOS_BENCHMARK_MAIN()
 #else
 #include <benchmark/benchmark.h>
 BENCHMARK_MAIN();

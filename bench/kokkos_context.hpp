@@ -30,3 +30,11 @@ inline int run_kokkos_benchmarks(int& argc, char** argv) {
 }
 
 } // namespace mixdem::bench
+
+// The main() of a Kokkos benchmark program: Kokkos up for the program's lifetime, then the
+// benchmarks with their context.
+#define MIXDEM_KOKKOS_BENCHMARK_MAIN()                                                             \
+  int main(int argc, char** argv) {                                                                \
+    Kokkos::ScopeGuard kokkos(argc, argv);                                                         \
+    return mixdem::bench::run_kokkos_benchmarks(argc, argv);                                       \
+  }
