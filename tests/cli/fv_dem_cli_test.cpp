@@ -133,6 +133,37 @@ TEST(FvDemCli, MeasurementSpheresKeepTheirClearanceFromWallsFloorAndTop) {
   }
 }
 
+// The same beds (same seeds, one thread: bit-identical) measured without the clearance: each
+// sphere sits at the same fraction u of its allowed range, centre = lo + r + u (hi - lo - 2 r),
+// with [lo, hi] = [c, L - c] (x, y) and [c, H - c] (z) against [0, L] and [0, H].
+TEST(FvDemCli, ClearanceNarrowsTheRangeOfTheSameRandomSpheres) {
+  const TinyRun& t = tiny_run();
+  ASSERT_EQ(t.first.status, 0) << t.first.err;
+  TempDir dir("fv_dem_clearance");
+  const std::string deck = dir.write(
+      "d.toml", replaced(tiny_deck(), "sphere_clearance = \"2 mm\"", "sphere_clearance = \"0 m\""));
+  const auto r = run_mixdem("fv-dem " + deck + " --output " + dir.path() + "/out --quiet --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json first = parse_json(t.first.out), again = parse_json(r.out);
+  const auto& with = first["stages"];
+  const auto& without = again["stages"];
+  ASSERT_EQ(with.size(), without.size());
+  const double c = 0.002, rad = 0.006;
+  for (std::size_t k = 0; k < with.size(); ++k) {
+    const double h = with[k]["bed_height_mm"].get<double>() * 1e-3;
+    EXPECT_DOUBLE_EQ(without[k]["bed_height_mm"].get<double>(), h * 1e3);
+    for (std::size_t i = 0; i < with[k]["measurement_spheres"].size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        const double length = a < 2 ? 0.05 : h;
+        const double x1 = with[k]["measurement_spheres"][i]["centre_m"][a];
+        const double x0 = without[k]["measurement_spheres"][i]["centre_m"][a];
+        EXPECT_NEAR((x1 - c - rad) / (length - 2.0 * (c + rad)), (x0 - rad) / (length - 2.0 * rad),
+                    1e-12)
+            << "stage " << k + 1 << " sphere " << i << " axis " << a;
+      }
+  }
+}
+
 // Stage 2 starts from stage 1's compacted bed, ball for ball, with its own balls added.
 TEST(FvDemCli, StageContinuesFromThePreviousCompactedBed) {
   const TinyRun& t = tiny_run();
