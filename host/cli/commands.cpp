@@ -32,6 +32,7 @@ std::vector<Command> register_commands(Subcommand app) {
   c.push_back(register_fv_dem(app));
   c.push_back(register_specimen(app));
   c.push_back(register_emod(app));
+  c.push_back(register_strength(app));
 
 #endif
   return c;

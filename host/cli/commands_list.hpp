@@ -14,6 +14,7 @@ Command register_fv_dem(Subcommand app);  // host/cli/dem/fv_dem.cpp, DEM builds
 
 Command register_specimen(Subcommand app); // host/cli/dem/specimen.cpp, DEM builds only
 Command register_emod(Subcommand app);     // host/cli/dem/emod.cpp, DEM builds only
+Command register_strength(Subcommand app); // host/cli/dem/strength.cpp, DEM builds only
 
 Command register_clump(Subcommand app); // clump.cpp: clump make, clump library
 

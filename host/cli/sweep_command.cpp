@@ -33,8 +33,8 @@ struct SweepCliOptions {
 
 std::vector<std::string> deck_commands() {
 #if defined(MIXDEM_WITH_DEM)
-  return {"design", "optimize", "volumetrics", "rut", "contact",
-          "pack",   "fv-dem",   "specimen",    "emod"};
+  return {"design", "optimize", "volumetrics", "rut",  "contact",
+          "pack",   "fv-dem",   "specimen",    "emod", "strength"};
 #else
   return {"design", "optimize", "volumetrics", "rut", "contact"};
 #endif

@@ -99,6 +99,8 @@ double max_stable_step(const ContactLawSpec& spec, double ra, double rb, double 
   double step = std::numeric_limits<double>::infinity();
   if (const auto* burgers = std::get_if<dem::BurgersLaw::Pair>(&spec.params))
     step = dem::BurgersLaw::max_stable_step(*burgers, mass);
+  if (const auto* b = std::get_if<dem::BurgersSofteningLaw::Pair>(&spec.params))
+    step = dem::BurgersLaw::max_stable_step(dem::BurgersSofteningLaw::burgers(*b), mass);
   const double k = critical_stiffness(spec, ra, rb);
   if (mass > 0.0 && k > 0.0) step = std::fmin(step, 2.0 * std::sqrt(mass / k));
   return step;

@@ -61,14 +61,20 @@ LawParams build_hertz(const ParameterValues& v, const io::DeckTable&) {
   return dem::HertzMindlinLaw::pair(m, m, false);
 }
 
-LawParams build_burgers(const ParameterValues& v, const io::DeckTable&) {
-  dem::BurgersLaw::Pair p;
-  for (auto [e, d] : {std::pair{&p.normal, "normal"}, std::pair{&p.shear, "shear"}}) {
+// Table 9-1's eight parameters into the normal and shear elements.
+void read_burgers_elements(const ParameterValues& v, dem::BurgersElement& normal,
+                           dem::BurgersElement& shear) {
+  for (auto [e, d] : {std::pair{&normal, "normal"}, std::pair{&shear, "shear"}}) {
     e->maxwell_stiffness = v.at(fmt::format("maxwell_{}_stiffness", d));
     e->maxwell_viscosity = v.at(fmt::format("maxwell_{}_viscosity", d));
     e->kelvin_stiffness = v.at(fmt::format("kelvin_{}_stiffness", d));
     e->kelvin_viscosity = v.at(fmt::format("kelvin_{}_viscosity", d));
   }
+}
+
+LawParams build_burgers(const ParameterValues& v, const io::DeckTable&) {
+  dem::BurgersLaw::Pair p;
+  read_burgers_elements(v, p.normal, p.shear);
   const auto friction = v.find("friction");
   p.friction = friction == v.end() ? -1.0 : friction->second;
   p.tension = v.at("tension");
@@ -85,6 +91,19 @@ Pair fill(const ParameterValues& v,
   return p;
 }
 
+// The softening branch must fall more slowly than the elastic one rises (no snap-back), see
+// displacement_softening_law.hpp: U_pmax > max(F_c^n, F_c^s) / min(K^n, K^s).
+template <class Pair>
+void check_no_snap_back(const Pair& p, double kn, double ks, const char* stiffness_keys,
+                        const io::DeckTable& t) {
+  const double elastic_reach = std::max(p.tensile_strength, p.shear_strength) / std::min(kn, ks);
+  if (!(p.max_plastic_displacement > elastic_reach))
+    throw t.error("max_plastic_displacement",
+                  fmt::format("{:g} m must exceed max(tensile_strength, shear_strength) / "
+                              "min({}) = {:g} m, or the softening branch snaps back",
+                              p.max_plastic_displacement, stiffness_keys, elastic_reach));
+}
+
 LawParams build_softening(const ParameterValues& v, const io::DeckTable& t) {
   using P = dem::DisplacementSofteningLaw::Pair;
   const P p = fill<P>(v, {{"normal_stiffness", &P::normal_stiffness},
@@ -94,16 +113,22 @@ LawParams build_softening(const ParameterValues& v, const io::DeckTable& t) {
                           {"friction", &P::friction},
                           {"max_plastic_displacement", &P::max_plastic_displacement},
                           {"after_break", &P::after_break}});
-  // The softening branch must fall more slowly than the elastic one rises (no snap-back), see
-  // displacement_softening_law.hpp.
-  const double elastic_reach = std::max(p.tensile_strength, p.shear_strength) /
-                               std::min(p.normal_stiffness, p.shear_stiffness);
-  if (!(p.max_plastic_displacement > elastic_reach))
-    throw t.error("max_plastic_displacement",
-                  fmt::format("{:g} m must exceed max(tensile_strength, shear_strength) / "
-                              "min(normal_stiffness, shear_stiffness) = {:g} m, or the "
-                              "softening branch snaps back",
-                              p.max_plastic_displacement, elastic_reach));
+  check_no_snap_back(p, p.normal_stiffness, p.shear_stiffness, "normal_stiffness, shear_stiffness",
+                     t);
+  return p;
+}
+
+LawParams build_burgers_softening(const ParameterValues& v, const io::DeckTable& t) {
+  using P = dem::BurgersSofteningLaw::Pair;
+  P p = fill<P>(v, {{"tensile_strength", &P::tensile_strength},
+                    {"shear_strength", &P::shear_strength},
+                    {"friction", &P::friction},
+                    {"max_plastic_displacement", &P::max_plastic_displacement},
+                    {"after_break", &P::after_break}});
+  read_burgers_elements(v, p.normal, p.shear);
+  // The Maxwell springs bound the step's tangent stiffness 1 / C from above.
+  check_no_snap_back(p, p.normal.maxwell_stiffness, p.shear.maxwell_stiffness,
+                     "maxwell_normal_stiffness, maxwell_shear_stiffness", t);
   return p;
 }
 
@@ -224,6 +249,20 @@ std::vector<LawInfo> make_registry() {
                   "2 sqrt(m / (K^n + K^s + (k^n + k^s) A)); rotation: sqrt(I / (k^n I_bond))",
                   "bond strain energy 1/2 (F^2 / (k A) + M^2 / (k I)); released at a break",
                   build_parallel_bond});
+  // Burger's in series with the softening slider: Table 9-1's eight keys, the strengths.
+  std::vector<LawParameter> burgers_softening = burgers_keys();
+  burgers_softening.resize(8); // no Coulomb cap or tension flag: the slider limits both
+  for (std::size_t k = 2; k < 5; ++k)
+    burgers_softening.push_back(softening[k]);
+  add_bond_keys(burgers_softening);
+  burgers_softening[11].meaning = softening[5].meaning;
+  laws.push_back({"burgers_softening",
+                  "seed 4.4.5 (eq. 4.36) in series with 9.7.2 (eqs. 9.10-9.16)", burgers_softening,
+                  dem::BurgersSofteningLaw::state_size, true, false, 9, false,
+                  "as burgers: 2 sqrt(m / K_m) and 2 / (K_m (1/C_m + 1/C_k)) per direction",
+                  "springs store 1/2 F^2 / K_m + 1/2 K_k u_k^2; dashpot and plastic work by "
+                  "difference",
+                  build_burgers_softening});
   return laws;
 }
 

@@ -67,6 +67,9 @@ double own_parameters_step(const LawParameters& parameters, const Material& m, d
           if constexpr (std::is_same_v<Pair, BurgersLaw::Pair>) {
             oscillator(BurgersLaw{});
             dt = std::min(dt, BurgersLaw::max_stable_step(p, 0.0));
+          } else if constexpr (std::is_same_v<Pair, BurgersSofteningLaw::Pair>) {
+            oscillator(BurgersSofteningLaw{});
+            dt = std::min(dt, BurgersLaw::max_stable_step(BurgersSofteningLaw::burgers(p), 0.0));
           } else if constexpr (std::is_same_v<Pair, DisplacementSofteningLaw::Pair>) {
             oscillator(DisplacementSofteningLaw{});
           } else if constexpr (std::is_same_v<Pair, ContactBondLaw::Pair>) {

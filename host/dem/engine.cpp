@@ -3,6 +3,7 @@
 #include "host/dem/contact_stiffness.hpp"
 #include "kokkos_kernels/clump/clump_pass.hpp"
 #include "kokkos_kernels/contact/burgers_law.hpp"
+#include "kokkos_kernels/contact/burgers_softening_law.hpp"
 #include "kokkos_kernels/contact/contact_bond_law.hpp"
 #include "kokkos_kernels/contact/displacement_softening_law.hpp"
 #include "kokkos_kernels/contact/hertz_mindlin_law.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 // Every law of the engine, in ContactLaw's order: the pass of a bed that mixes laws.
 using AnyLaw = MixedLaw<LinearLaw, HertzMindlinLaw, BurgersLaw, DisplacementSofteningLaw,
-                        ContactBondLaw, ParallelBondLaw>;
+                        ContactBondLaw, ParallelBondLaw, BurgersSofteningLaw>;
 
 template <class Law, class = void> struct FromMaterials : std::false_type {};
 template <class Law>

@@ -2,6 +2,7 @@
 // The physical model of one DEM run, in SI, as engineers specify it (seed 4.4: Young's modulus,
 // Poisson ratio, friction), independent of how the kernels store it.
 #include "kokkos_kernels/contact/burgers_law.hpp"
+#include "kokkos_kernels/contact/burgers_softening_law.hpp"
 #include "kokkos_kernels/contact/contact_bond_law.hpp"
 #include "kokkos_kernels/contact/displacement_softening_law.hpp"
 #include "kokkos_kernels/contact/hertz_mindlin_law.hpp"
@@ -24,7 +25,8 @@ enum class ContactLaw {
   Burgers,
   DisplacementSoftening,
   ContactBond,
-  ParallelBond
+  ParallelBond,
+  BurgersSoftening
 };
 
 // A pair law's own parameters (seed 4.4.4-4.4.5, 9.7.2), SI, as the kernels take them; monostate:
@@ -32,7 +34,8 @@ enum class ContactLaw {
 // (checkpoints rely on it).
 using LawParameters =
     std::variant<std::monostate, LinearLaw::Pair, HertzMindlinLaw::Pair, BurgersLaw::Pair,
-                 DisplacementSofteningLaw::Pair, ContactBondLaw::Pair, ParallelBondLaw::Pair>;
+                 DisplacementSofteningLaw::Pair, ContactBondLaw::Pair, ParallelBondLaw::Pair,
+                 BurgersSofteningLaw::Pair>;
 
 struct Material {
   std::string name;

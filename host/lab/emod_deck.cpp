@@ -2,6 +2,7 @@
 
 #include "host/contact/law_reader.hpp"
 #include "host/dem/pack_deck.hpp"
+#include "host/lab/strength_deck.hpp"
 #include "math/error.hpp"
 #include "mixdesign/text_file.hpp"
 
@@ -90,6 +91,7 @@ EmodDeck load_emod_deck(const std::string& path) {
 
 SpecimenDeck load_any_specimen_deck(const std::string& path) {
   const io::DeckTable root = io::parse_deck(mix::read_text_file(path), path);
+  if (root.has("strength")) return load_strength_deck(path).specimen;
   return root.has("emod") ? load_emod_deck(path).specimen : load_specimen_deck(path);
 }
 

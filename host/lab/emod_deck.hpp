@@ -46,7 +46,8 @@ struct EmodDeck {
 
 EmodDeck load_emod_deck(const std::string& path);
 
-// The specimen of a specimen deck or of an emod deck (whose [emod] is checked too).
+// The specimen of a specimen deck, an emod deck or a strength deck (whose [emod] or [strength]
+// is checked too).
 SpecimenDeck load_any_specimen_deck(const std::string& path);
 
 // The condition's mastic, or InputError naming `key` when the deck has no parameters there.

@@ -1,20 +1,19 @@
 #include "host/lab/emod_run.hpp"
 
 #include "host/dem/clump_deck.hpp"
-#include "host/io/atomic_file.hpp"
 #include "host/io/hdf5_file.hpp"
 #include "host/io/line_plot.hpp"
+#include "host/lab/loading_model.hpp"
+#include "host/lab/results_table.hpp"
 #include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
-#include "mixdem_version.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 
 namespace mixdem::lab {
 
@@ -40,36 +39,14 @@ dem::BurgersLaw::Pair scaled_dashpots(dem::BurgersLaw::Pair p, double s) {
   return p;
 }
 
-// The mastic between aggregate pebbles: Burger's, dashpots divided by s; no gravity (the
-// unstressed mastic would creep under the specimen's weight, a drift the AMPT does not see), no
-// local damping (it would add to the phase angle), true masses.
+// The mastic between aggregate pebbles: Burger's, dashpots divided by s (loading_model.hpp:
+// no gravity, no local damping, which would add to the phase angle, true masses).
 dem::Model test_model(const dem::Model& specimen, int aggregate, const dem::BurgersLaw::Pair& p,
                       const std::vector<dem::Wall>& walls, const EmodSpec& e) {
-  dem::Model m = specimen;
-  m.law = dem::ContactLaw::Linear;
-  m.materials[aggregate].young_modulus = e.aggregate_modulus;
-  const std::optional<int> side_material = e.side_material;
-  m.walls = walls;
-  for (std::size_t k = 0; k < m.walls.size(); ++k) {
-    m.walls[k].velocity = {0, 0, 0};
-    if (k >= first_side_wall && side_material) m.walls[k].material = *side_material;
-  }
-  m.gravity = {0, 0, 0};
-  m.local_damping = 0.0;
-  m.density_scaling = false;
-  m.contact_stiffness_scaling = false;
-  m.time_step.reset();
   dem::PairLaw mastic;
-  mastic.material_a = mastic.material_b = aggregate;
   mastic.law = dem::ContactLaw::Burgers;
   mastic.parameters = p;
-  m.pair_laws.erase(std::remove_if(m.pair_laws.begin(), m.pair_laws.end(),
-                                   [&](const dem::PairLaw& q) {
-                                     return q.material_a == aggregate && q.material_b == aggregate;
-                                   }),
-                    m.pair_laws.end());
-  m.pair_laws.push_back(mastic);
-  return m;
+  return loading_model(specimen, aggregate, mastic, walls, e.side_material, e.aggregate_modulus);
 }
 
 // First axial mode of the specimen as a bar between its platens, c / (2 H), c = sqrt(E / rho) with
@@ -78,10 +55,6 @@ double natural_frequency(const dem::Model& m, const dem::ParticleSet& p, double 
                          double modulus) {
   const double density = dem::total_mass(m, p) / (area * height);
   return std::sqrt(modulus / density) / (2.0 * height);
-}
-
-double platen_gap(const std::vector<dem::Wall>& w) {
-  return w[top_platen].point.z - w[bottom_platen].point.z;
 }
 
 // One test at time scale s (s = 0: the first estimate, from the instantaneous modulus K_mn / L
@@ -272,11 +245,6 @@ std::string csv_text(const nlohmann::json& results) {
   return t;
 }
 
-bool same_condition(const nlohmann::json& r, const EmodCondition& c) {
-  return std::fabs(r["temperature_f"].get<double>() - fahrenheit(c.temperature_k)) < 0.01 &&
-         std::fabs(r["frequency_hz"].get<double>() - c.frequency_hz) < 1e-9 * c.frequency_hz;
-}
-
 } // namespace
 
 EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
@@ -289,41 +257,20 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
     mastic_at(deck.emod, c.temperature_k, "--temperature"); // refused before anything runs
 
   namespace fs = std::filesystem;
-  SpecimenRunOptions so;
   const fs::path dir = specimen_output_directory(deck.specimen, {options.output_directory});
-  so.output_directory = (dir / "specimen").string();
-  const fs::path checkpoint = dir / "specimen" / "checkpoint.h5";
-  if (!fs::exists(checkpoint)) run_specimen(deck.specimen, so);
-  const dem::Simulation specimen = dem::Simulation::restart(checkpoint.string());
+  const TestSpecimen made = test_specimen(deck.specimen, dir);
 
-  nlohmann::json j;
-  j["mixdem_version"] = version_string;
-  j["deck_file"] = deck.specimen.file;
-  j["deck"] = deck.specimen.text;
-  j["specimen_checkpoint"] = checkpoint.string();
-  j["results"] = nlohmann::json::array();
-  const fs::path results_file = dir / "results.json";
-  if (fs::exists(results_file)) {
-    std::ifstream in(results_file);
-    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (!old.is_discarded() && old.contains("results") && old["results"].is_array())
-      j["results"] = old["results"];
-  }
+  ResultsTable table(dir, deck.specimen, made.checkpoint, csv_text);
   std::string report;
   for (const EmodCondition& c : conditions) {
-    bool done = false;
-    for (const nlohmann::json& r : j["results"])
-      done = done || same_condition(r, c);
-    if (done) {
+    if (table.has(fahrenheit(c.temperature_k), "frequency_hz", c.frequency_hz)) {
       report += label(c) + ": kept from an earlier run\n";
       continue;
     }
-    const ConditionResult r = run_condition(specimen, deck, c);
+    const ConditionResult r = run_condition(made.simulation, deck, c);
     write_history(dir / ("history_" + label(c) + ".h5"), r, deck.specimen.text);
     write_hysteresis(dir / ("hysteresis_" + label(c)), r);
-    j["results"].push_back(result_json(r));
-    io::write_file_atomically(results_file.string(), j.dump(2) + "\n");
-    io::write_file_atomically((dir / "results.csv").string(), csv_text(j["results"]));
+    table.add(result_json(r));
     report +=
         fmt::format("{}: |E*| {:.5g} MPa, phase {:.2f} deg (eq. 9.10: {:.5g} MPa, {:.2f} "
                     "deg), fit R2 {:.4f} / {:.4f}, platens differ by {:.2f} %, s = {:.4g}, "
@@ -333,10 +280,9 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
                     r.analysis.stress_r_squared, r.analysis.strain_r_squared,
                     100.0 * r.analysis.platen_mismatch, r.time_scale, r.kinetic_to_strain_energy);
   }
-  io::write_file_atomically(results_file.string(), j.dump(2) + "\n");
-  io::write_file_atomically((dir / "results.csv").string(), csv_text(j["results"]));
+  table.write();
   EmodResult out;
-  out.results = j;
+  out.results = table.json();
   out.report = report + fmt::format("outputs in {}\n", dir.string());
   return out;
 }

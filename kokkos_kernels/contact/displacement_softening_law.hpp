@@ -8,7 +8,6 @@
 //   (9.10); past it the plastic displacement grows along the force (flow rule 9.14).
 // - Compression: the slip rule F^s_max = mu |F^n| + F_c^s (9.15), the plastic displacement along
 //   the shear force.
-// Both strengths soften by F_c (1 - U_p / U_pmax) (9.16).
 // Both strengths soften by F_c (1 - U_p / U_pmax) (9.16). Forces are incremental from the
 // bond's creation state (`created`: the secant compression of touching balls, zero at a gap).
 //
@@ -75,15 +74,15 @@ struct DisplacementSofteningLaw {
     return secant_bond_created<State>(p, k);
   }
 
-  MIXDEM_HOST_DEVICE static ContactForce update(State& st, const ContactKinematics& k,
-                                                const Pair& p) {
-    if (st.broken != 0.0) return broken_point_bond(st, k, p);
+  // The return of a trial force (fn, fs) to the softened strength of `p` (its tensile_strength,
+  // shear_strength, friction, max_plastic_displacement) on the stiffnesses kn, ks of the elastic
+  // part, accumulating the plastic displacement up: eqs. (9.10), (9.14)-(9.16). Shared with the
+  // Burger's-softening law (burgers_softening_law.hpp), whose elastic part is a Burger's element.
+  template <class P>
+  MIXDEM_HOST_DEVICE static void return_to_strength(double& fn, math::Vec3& fs, double& up,
+                                                    double kn, double ks, const P& p) {
     const double u_pmax = p.max_plastic_displacement;
-    carry_into_contact_plane(st.shear_force, k);
-    double fn = st.normal_force + p.normal_stiffness * normal_increment(k);
-    math::Vec3 fs = st.shear_force - (p.shear_stiffness * k.dt) * shear_velocity(k);
     const double fs_magnitude = math::norm(fs);
-    double up = st.plastic_displacement;
     if (fn < 0.0) { // tension: eq. (9.10), flow along the force (9.14)
       const double f = std::sqrt(fn * fn + fs_magnitude * fs_magnitude);
       const double alpha = std::atan2(fs_magnitude, -fn);
@@ -92,7 +91,7 @@ struct DisplacementSofteningLaw {
       const double strength = softened(s, up, u_pmax);
       if (f > strength) {
         const double en = fn / f, es = fs_magnitude / f;
-        const double ke = p.normal_stiffness * en * en + p.shear_stiffness * es * es;
+        const double ke = kn * en * en + ks * es * es;
         up += plastic_multiplier(f - strength, ke, s, u_pmax);
         const double scale = softened(s, up, u_pmax) / f;
         fn *= scale;
@@ -101,12 +100,22 @@ struct DisplacementSofteningLaw {
     } else { // compression: slip rule (9.15)
       const double limit = p.friction * fn + softened(p.shear_strength, up, u_pmax);
       if (fs_magnitude > limit) {
-        up += plastic_multiplier(fs_magnitude - limit, p.shear_stiffness, p.shear_strength, u_pmax);
+        up += plastic_multiplier(fs_magnitude - limit, ks, p.shear_strength, u_pmax);
         fs *= (p.friction * fn + softened(p.shear_strength, up, u_pmax)) / fs_magnitude;
       }
     }
+  }
+
+  MIXDEM_HOST_DEVICE static ContactForce update(State& st, const ContactKinematics& k,
+                                                const Pair& p) {
+    if (st.broken != 0.0) return broken_point_bond(st, k, p);
+    carry_into_contact_plane(st.shear_force, k);
+    double fn = st.normal_force + p.normal_stiffness * normal_increment(k);
+    math::Vec3 fs = st.shear_force - (p.shear_stiffness * k.dt) * shear_velocity(k);
+    double up = st.plastic_displacement;
+    return_to_strength(fn, fs, up, p.normal_stiffness, p.shear_stiffness, p);
     st.plastic_displacement = up;
-    st.broken = up >= u_pmax ? 1.0 : 0.0;
+    st.broken = up >= p.max_plastic_displacement ? 1.0 : 0.0;
     st.normal_force = fn;
     st.shear_force = fs;
     ContactForce out;

@@ -21,13 +21,14 @@ template <class Law> void expect_registry_agrees(ContactLaw law) {
 }
 
 TEST(LawRegistry, EngineLawsAndRegistryAgree) {
-  EXPECT_EQ(contact::contact_laws().size(), 6u);
+  EXPECT_EQ(contact::contact_laws().size(), 7u);
   expect_registry_agrees<LinearLaw>(ContactLaw::Linear);
   expect_registry_agrees<HertzMindlinLaw>(ContactLaw::HertzMindlin);
   expect_registry_agrees<BurgersLaw>(ContactLaw::Burgers);
   expect_registry_agrees<DisplacementSofteningLaw>(ContactLaw::DisplacementSoftening);
   expect_registry_agrees<ContactBondLaw>(ContactLaw::ContactBond);
   expect_registry_agrees<ParallelBondLaw>(ContactLaw::ParallelBond);
+  expect_registry_agrees<BurgersSofteningLaw>(ContactLaw::BurgersSoftening);
   EXPECT_FALSE(law_named("hertz").has_value());
 }
 

@@ -3,21 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 using namespace mixdem;
-namespace fs = std::filesystem;
 
-namespace {
-
-void expect_refused(const std::string& args, const std::string& key, const std::string& out) {
-  const test::RunResult r = test::run_mixdem(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(key), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out)) << out;
-}
-
-} // namespace
+using test::expect_refused;
 
 TEST(LabCli, EmodRefusesBadConditionsBeforeAnythingRuns) {
   test::TempDir dir("lab_cli");

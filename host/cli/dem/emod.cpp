@@ -1,6 +1,7 @@
 // `mixdem emod`: the dynamic modulus test on a virtual specimen (seed 9.5), |E*| and phase angle
 // at the deck's temperatures x frequencies or the subset given by --temperature / --frequency.
 #include "host/cli/commands_list.hpp"
+#include "host/cli/dem/quantity_list.hpp"
 #include "host/cli/output.hpp"
 #include "host/dem/kokkos_session.hpp"
 #include "host/lab/emod_run.hpp"
@@ -10,7 +11,6 @@
 #include <fmt/format.h>
 
 #include <memory>
-#include <sstream>
 
 namespace mixdem::cli {
 
@@ -22,18 +22,6 @@ struct EmodOptions {
   std::string temperatures;
   std::string frequencies;
 };
-
-// "70F,100F" or "10Hz, 0.1Hz": each with its unit.
-std::vector<double> quantity_list(const std::string& text, math::units::Dimension dim,
-                                  const std::string& key) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    out.push_back(math::units::parse_quantity(item, dim, key));
-  if (out.empty()) throw InputError(key, "expected a value or a comma-separated list");
-  return out;
-}
 
 } // namespace
 

@@ -1,0 +1,119 @@
+// Burger's element in series with the displacement-softening slider (burgers_softening_law.hpp)
+// against closed forms. With a Kelvin element a million times stiffer than the Maxwell spring
+// (its share of the displacement ~1e-6), a bond pulled open at constant speed v is a Maxwell
+// element: F = C_m v (1 - exp(-t K_m / C_m)) below the strength. Past F_c^n the force is the
+// softened strength F_c (1 - U_p / U_pmax) (eq. 9.16), and U_p follows from the Maxwell element's
+// share of the displacement, v t = U_p + F / K_m + int F / C_m dt:
+//   dU_p/dt (1 - F_c / (K_m U_pmax)) = v - F_c / C_m + F_c U_p / (C_m U_pmax),
+// a linear ODE, U_p(t') = (a / b) (exp(b t' / c) - 1) with a = v - F_c / C_m,
+// b = F_c / (C_m U_pmax), c = 1 - F_c / (K_m U_pmax), t' from the yield. A bond pulled slowly
+// (C_m v < F_c) never yields: the rate effect of the strength test. The trapezoidal update's
+// error is O((dt / tau)^2) = 1e-8 at dt = tau / 1e4; tolerances 1e-4 of F_c leave room.
+#include "kokkos_kernels/contact/burgers_softening_law.hpp"
+#include "tests/kernels/single_contact.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mixdem::dem {
+namespace {
+
+using testing::SingleContact;
+using Law = BurgersSofteningLaw;
+
+constexpr double km = 1.0e6, cm = 1.0e3; // tau = C_m / K_m = 1 ms
+constexpr double tau = cm / km;
+
+Law::Pair pair() {
+  Law::Pair p;
+  for (BurgersElement* e : {&p.normal, &p.shear}) {
+    e->maxwell_stiffness = km;
+    e->maxwell_viscosity = cm;
+    e->kelvin_stiffness = 1e6 * km;
+    e->kelvin_viscosity = 1e6 * km * 1e-7; // Kelvin time 1e-7 s: at equilibrium every step
+  }
+  p.tensile_strength = 10.0;
+  p.shear_strength = 20.0;
+  p.friction = 0.4;
+  p.max_plastic_displacement = 1.0e-4;
+  return p;
+}
+
+SingleContact contact() {
+  SingleContact c;
+  c.dt = tau * 1e-4;
+  return c;
+}
+
+TEST(BurgersSofteningLaw, SlowPullCreepsBelowTheStrengthAsAMaxwellElement) {
+  const Law::Pair p = pair();
+  SingleContact c = contact();
+  Law::State st;
+  const double v = 0.5 * p.tensile_strength / cm; // C_m v = F_c / 2
+  for (int n = 1; n <= 100000; ++n) {             // 10 tau
+    const ContactForce out = Law::update(st, c.step(-v * c.dt, 0.0), p);
+    const double t = n * c.dt;
+    if (n % 1000 == 0)
+      ASSERT_NEAR(-out.normal, cm * v * (1.0 - std::exp(-t / tau)), 1e-4 * p.tensile_strength) << t;
+  }
+  EXPECT_EQ(st.plastic_displacement, 0.0);
+  EXPECT_EQ(st.broken, 0.0);
+}
+
+TEST(BurgersSofteningLaw, FastPullYieldsSoftensAndBreaksAsTheClosedFormSays) {
+  const Law::Pair p = pair();
+  SingleContact c = contact();
+  Law::State st;
+  const double fc = p.tensile_strength, umax = p.max_plastic_displacement;
+  const double v = 2.0 * fc / cm; // C_m v = 2 F_c
+  const double t_yield = -tau * std::log(1.0 - fc / (cm * v));
+  const double a = v - fc / cm, b = fc / (cm * umax), cc = 1.0 - fc / (km * umax);
+  const double t_break = t_yield + cc / b * std::log(1.0 + b * umax / a);
+  double peak = 0.0;
+  for (int n = 1; n <= 200000; ++n) {
+    const ContactForce out = Law::update(st, c.step(-v * c.dt, 0.0), p);
+    const double t = n * c.dt, f = -out.normal;
+    peak = std::fmax(peak, f);
+    if (st.broken != 0.0) {
+      EXPECT_NEAR(t, t_break, 2.0 * c.dt + 1e-4 * t_break);
+      EXPECT_NEAR(peak, fc, 1e-9 * fc);
+      EXPECT_EQ(Law::update(st, c.step(-v * c.dt, 0.0), p).normal, 0.0); // at a gap
+      return;
+    }
+    if (n % 500 != 0) continue;
+    if (t < t_yield - c.dt) {
+      ASSERT_NEAR(f, cm * v * (1.0 - std::exp(-t / tau)), 1e-4 * fc) << t;
+      ASSERT_EQ(st.plastic_displacement, 0.0) << t;
+    } else if (t > t_yield + c.dt) {
+      const double up = a / b * (std::exp(b * (t - t_yield) / cc) - 1.0);
+      ASSERT_NEAR(st.plastic_displacement, up, 1e-4 * umax) << t;
+      ASSERT_NEAR(f, fc * (1.0 - st.plastic_displacement / umax), 1e-9 * fc) << t;
+    }
+  }
+  ADD_FAILURE() << "never broke";
+}
+
+// Below the strength the law is the Burger's law, step for step, in both directions.
+TEST(BurgersSofteningLaw, BelowTheStrengthItIsTheBurgersLaw) {
+  Law::Pair p = pair();
+  p.normal.kelvin_stiffness = 3e5, p.normal.kelvin_viscosity = 50.0;
+  p.shear.kelvin_stiffness = 2e5, p.shear.kelvin_viscosity = 40.0;
+  BurgersLaw::Pair q = Law::burgers(p);
+  SingleContact c1 = contact(), c2 = contact();
+  Law::State s1;
+  BurgersLaw::State s2;
+  for (int n = 1; n <= 20000; ++n) {
+    const double t = n * c1.dt;
+    const double dn = 1e-9 * std::cos(3000.0 * t), ds = 0.7e-9 * std::sin(2000.0 * t);
+    const ContactForce f1 = Law::update(s1, c1.step(dn, ds), p);
+    const ContactForce f2 = BurgersLaw::update(s2, c2.step(dn, ds), q);
+    ASSERT_LT(math::norm(f1.force), p.tensile_strength);
+    ASSERT_NEAR(f1.normal, f2.normal, 1e-12) << t;
+    ASSERT_NEAR(f1.force.x, f2.force.x, 1e-12) << t;
+  }
+  EXPECT_EQ(s1.plastic_displacement, 0.0);
+}
+
+} // namespace
+} // namespace mixdem::dem
