@@ -77,7 +77,8 @@ TEST(BurgersSofteningLaw, FastPullYieldsSoftensAndBreaksAsTheClosedFormSays) {
     peak = std::fmax(peak, f);
     if (st.broken != 0.0) {
       EXPECT_NEAR(t, t_break, 2.0 * c.dt + 1e-4 * t_break);
-      EXPECT_NEAR(peak, fc, 1e-9 * fc);
+      // The peak step already softens by at most one step's displacement over U_pmax.
+      EXPECT_NEAR(peak, fc, fc * v * c.dt / umax);
       EXPECT_EQ(Law::update(st, c.step(-v * c.dt, 0.0), p).normal, 0.0); // at a gap
       return;
     }

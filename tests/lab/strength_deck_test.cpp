@@ -12,7 +12,7 @@ namespace {
 void expect_refused(const std::string& from, const std::string& to, const std::string& key) {
   test::TempDir dir("strength_deck");
   const std::string text = test::regex_replaced(test::tiny_deck_text("strength_tiny"), from, to);
-  ASSERT_NE(text, test::tiny_deck_text("strength_tiny")) << from;
+  ASSERT_TRUE(text != test::tiny_deck_text("strength_tiny")) << from;
   try {
     lab::load_strength_deck(test::write_deck(dir, text));
     ADD_FAILURE() << "accepted " << to;
@@ -31,8 +31,8 @@ TEST(StrengthDeck, TheTinyDeckReadsBack) {
   ASSERT_EQ(d.strength.temperatures.size(), 2u);
   const lab::MasticBond& hot = lab::bond_at(d.strength, (130.0 - 32.0) / 1.8 + 273.15, "t");
   EXPECT_DOUBLE_EQ(hot.bond.normal.maxwell_viscosity, 152788.745);
-  EXPECT_DOUBLE_EQ(hot.bond.tensile_strength, 6.0);
-  EXPECT_DOUBLE_EQ(hot.bond.max_plastic_displacement, 50e-6);
+  EXPECT_DOUBLE_EQ(hot.bond.tensile_strength, 15.0);
+  EXPECT_DOUBLE_EQ(hot.bond.max_plastic_displacement, 100e-6);
   EXPECT_DOUBLE_EQ(hot.bonding_gap, 0.3e-3);
   EXPECT_DOUBLE_EQ(d.strength.stop_fraction, 0.5); // seed 9.7.1: to 50 % of the peak
 }
@@ -41,11 +41,11 @@ TEST(StrengthDeck, BadValuesAreRefusedNamingTheKey) {
   expect_refused("rates = \\[10, 100\\]", "rates = [10, 0]", "strength.rates");
   expect_refused("rates = \\[10, 100\\]", "rates = [-10]", "strength.rates");
   expect_refused("inertial_number = 2e-4", "inertial_number = 2e-3", "inertial_number");
-  expect_refused("max_strain = 0.08", "max_strain = nan", "max_strain");
+  expect_refused("max_strain = 0.04", "max_strain = nan", "max_strain");
   expect_refused("law = \"burgers_softening\"", "law = \"burgers\"", "law");
-  expect_refused("tensile_strength = \"6 N\"", "tensile_strength = \"-6 N\"", "tensile_strength");
-  expect_refused("max_strain = 0.08", "max_strain = 0.08\nstop_fractoin = 0.4", "stop_fractoin");
-  expect_refused("max_plastic_displacement = \"50 um\"\nbonding_gap = \"0.3 mm\"\n\n\\[output\\]",
+  expect_refused("tensile_strength = \"15 N\"", "tensile_strength = \"-15 N\"", "tensile_strength");
+  expect_refused("max_strain = 0.04", "max_strain = 0.04\nstop_fractoin = 0.4", "stop_fractoin");
+  expect_refused("max_plastic_displacement = \"100 um\"\nbonding_gap = \"0.3 mm\"\n\n\\[output\\]",
                  "max_plastic_displacement = \"1 um\"\nbonding_gap = \"0.3 mm\"\n\n[output]",
                  "max_plastic_displacement");
 }
