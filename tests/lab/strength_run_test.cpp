@@ -34,17 +34,18 @@ dem::Simulation tiny_specimen(const test::TempDir& dir, const lab::StrengthDeck&
 } // namespace
 
 // The test at time scale s is the real one with every mass times s^2; doubling s quadruples the
-// mass scaling (25 -> 100 at 130 F, 100 mm/min, where the bonds break past the peak). Bar: the
-// peak within 3 % (inertia adds ~I ~ 1e-4 to the stress; the rest is the sampling of the curve).
+// mass scaling (625 -> 2500 at 130 F, 10 mm/min, where the peak is the mastic's viscous flow, so
+// dashpots not divided by s would show). Bar: the peak within 3 % (inertia adds ~I ~ 1e-4 to the
+// stress; the rest is the sampling of the curve).
 TEST(StrengthRun, ThePeakDoesNotDependOnTheMassScalingSlow) {
   test::TempDir dir("strength_mass");
-  const lab::StrengthDeck a = deck_with(dir, "time_scale = 5");
+  const lab::StrengthDeck a = deck_with(dir, "time_scale = 25");
   const dem::Simulation specimen = tiny_specimen(dir, a);
-  const lab::StrengthDeck b = deck_with(dir, "time_scale = 10");
-  const lab::StrengthResult ra = lab::run_strength_condition(specimen, a, {kelvin_130f, 100.0});
-  const lab::StrengthResult rb = lab::run_strength_condition(specimen, b, {kelvin_130f, 100.0});
-  EXPECT_DOUBLE_EQ(ra.time_scale, 5.0);
-  EXPECT_DOUBLE_EQ(rb.time_scale, 10.0);
+  const lab::StrengthDeck b = deck_with(dir, "time_scale = 50");
+  const lab::StrengthResult ra = lab::run_strength_condition(specimen, a, {kelvin_130f, 10.0});
+  const lab::StrengthResult rb = lab::run_strength_condition(specimen, b, {kelvin_130f, 10.0});
+  EXPECT_DOUBLE_EQ(ra.time_scale, 25.0);
+  EXPECT_DOUBLE_EQ(rb.time_scale, 50.0);
   EXPECT_NEAR(rb.peak_stress / ra.peak_stress, 1.0, 0.03);
   EXPECT_NEAR(rb.strain_at_peak, ra.strain_at_peak, 0.2 * ra.strain_at_peak);
   // I doubles with s (the scaled strain rate), within the rounding of the peak stress.
@@ -52,7 +53,6 @@ TEST(StrengthRun, ThePeakDoesNotDependOnTheMassScalingSlow) {
   for (const lab::StrengthResult* r : {&ra, &rb}) {
     EXPECT_LT(r->inertial_number, 2e-4);
     EXPECT_GT(r->bonds_made, 0);
-    EXPECT_GT(r->bonds_broken, 0);
     // Quasi-static: both platens carry the same load at the peak.
     EXPECT_LT(r->platen_mismatch, 0.05);
     EXPECT_GT(r->strain_at_peak, 0.0);
