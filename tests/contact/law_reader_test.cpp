@@ -126,8 +126,9 @@ TEST(LawReader, LinearAndHertzFromMaterialsOrFromTheTable) {
 TEST(LawRegistry, OrderAndWidthsMatchTheLawStructs) {
   const auto& laws = contact_laws();
   ASSERT_EQ(laws.size(), std::variant_size_v<LawParams>);
-  const char* names[] = {"linear",       "hertz_mindlin", "burgers", "displacement_softening",
-                         "contact_bond", "parallel_bond"};
+  const char* names[] = {
+      "linear",       "hertz_mindlin", "burgers",          "displacement_softening",
+      "contact_bond", "parallel_bond", "burgers_softening"};
   for (std::size_t i = 0; i < laws.size(); ++i) {
     EXPECT_EQ(laws[i].name, names[i]);
     EXPECT_EQ(find_contact_law(names[i]), &laws[i]);
@@ -151,6 +152,8 @@ TEST(LawRegistry, OrderAndWidthsMatchTheLawStructs) {
   EXPECT_EQ(laws[3].broken_slot, slot_of(dem::DisplacementSofteningLaw::State{}));
   EXPECT_EQ(laws[4].broken_slot, slot_of(dem::ContactBondLaw::State{}));
   EXPECT_EQ(laws[5].broken_slot, slot_of(dem::ParallelBondLaw::State{}));
+  EXPECT_EQ(laws[6].broken_slot, slot_of(dem::BurgersSofteningLaw::State{}));
+  EXPECT_EQ(laws[6].state_size, 10);
   EXPECT_EQ(laws[2].broken_slot, -1);
   // Each law's table builds the variant alternative of its own index.
   const toml::table t = parse(burgers);
@@ -166,6 +169,30 @@ TEST(LawReader, BurgersStableStep) {
   const double shear = 2.0 / (6e5 * (1.0 / 1.5e4 + 1.0 / 6e3));
   EXPECT_DOUBLE_EQ(max_stable_step(spec, 0.002, 0.002, 0.0), std::fmin(normal, shear));
   EXPECT_DOUBLE_EQ(max_stable_step(spec, 0.002, 0.002, 1e-6), 2.0 * std::sqrt(1e-6 / (1e6 + 6e5)));
+}
+
+// Burger's-softening: the eight Burger's keys and the slider's; the snap-back check on the Maxwell
+// springs (U_pmax > max(F_c) / min(K_m) = 20 N / 6e5 N/m = 3.3e-5 m), Burger's stable step.
+TEST(LawReader, BurgersSofteningReadsBothPartsAndChecksSnapBack) {
+  std::string text = burgers;
+  text.replace(text.find("\"burgers\""), 9, "\"burgers_softening\"");
+  const std::string slider = "tensile_strength = \"10 N\"\nshear_strength = 20\n";
+  const toml::table t = parse(text + slider + "max_plastic_displacement = 1e-4\n");
+  const ContactLawSpec spec = read_contact_law(t, "p");
+  const auto& p = std::get<dem::BurgersSofteningLaw::Pair>(spec.params);
+  EXPECT_DOUBLE_EQ(p.normal.maxwell_viscosity, 2e4);
+  EXPECT_DOUBLE_EQ(p.shear.kelvin_viscosity, 6e3);
+  EXPECT_DOUBLE_EQ(p.tensile_strength, 10.0);
+  EXPECT_DOUBLE_EQ(p.max_plastic_displacement, 1e-4);
+  const toml::table b = parse(burgers);
+  EXPECT_DOUBLE_EQ(max_stable_step(spec, 0.002, 0.002, 0.0),
+                   max_stable_step(read_contact_law(b, "p"), 0.002, 0.002, 0.0));
+  const toml::table snap = parse(text + slider + "max_plastic_displacement = 3e-5\n");
+  const std::string message = error_of([&] { read_contact_law(snap, "p"); });
+  EXPECT_NE(message.find("p.max_plastic_displacement"), std::string::npos) << message;
+  EXPECT_NE(message.find("maxwell_normal_stiffness"), std::string::npos) << message;
+  const toml::table cap = parse(text + slider + "max_plastic_displacement = 1e-4\ntension = 0\n");
+  EXPECT_NE(error_of([&] { read_contact_law(cap, "p"); }).find("tension"), std::string::npos);
 }
 
 } // namespace
