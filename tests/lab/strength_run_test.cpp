@@ -34,9 +34,10 @@ dem::Simulation tiny_specimen(const test::TempDir& dir, const lab::StrengthDeck&
 } // namespace
 
 // The test at time scale s is the real one with every mass times s^2; doubling s quadruples the
-// mass scaling (625 -> 2500 at 130 F, 10 mm/min, where the peak is the mastic's viscous flow, so
-// dashpots not divided by s would show). Bar: the peak within 3 % (inertia adds ~I ~ 1e-4 to the
-// stress; the rest is the sampling of the curve).
+// mass scaling (625 -> 2500 at 130 F, 10 mm/min, where the peak is the mastic's viscous flow).
+// Bar: the peak within 3 % (inertia adds ~I ~ 1e-4 to the stress; the rest is the sampling of the
+// curve). Dashpots left undivided by s are caught by the rate test below, not here: both runs
+// are then in the Maxwell springs' elastic range and agree with each other.
 TEST(StrengthRun, ThePeakDoesNotDependOnTheMassScalingSlow) {
   test::TempDir dir("strength_mass");
   const lab::StrengthDeck a = deck_with(dir, "time_scale = 25");
