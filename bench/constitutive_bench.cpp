@@ -30,7 +30,9 @@ BENCHMARK(IdtG1)->Arg(10000)->Unit(benchmark::kMillisecond);
 // 100 kPa confinement, 700 kPa haversine pulses of 0.1 s every 1 s (the flow number test's
 // loading), 20 increments per cycle.
 void RepeatedG1(benchmark::State& state) {
-  const Model model(table_10_2(SeedMixture::g1));
+  ModelParameters p = table_10_2(SeedMixture::g1);
+  p.damage.w1_axis = DamageAxis::loading; // a compression test: w1 on the loading axis
+  const Model model(p);
   LabTest t;
   t.kind = TestKind::repeated;
   t.confining_pa = 1e5;

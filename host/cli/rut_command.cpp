@@ -63,13 +63,16 @@ void write_plots(const RutDeck& d, const TestCurve& c, const std::string& stem) 
                       false,
                       {{"model", c.strain, in_kpa(c.stress_pa), false}}};
   io::write_line_plot(stress, stem + "_stress_strain");
-  io::LinePlot damage{who + ": damage evolution",
-                      strain_label,
-                      "damage",
-                      false,
-                      false,
-                      {{"w1 (loading direction)", c.strain, c.damage_1, false},
-                       {"w2 = w3", c.strain, c.damage_2, false}}};
+  io::LinePlot damage{
+      who + ": damage evolution",
+      strain_label,
+      "damage",
+      false,
+      false,
+      {{d.parameters.damage.w1_axis == DamageAxis::tensile ? "w1 (horizontal, tensile axis)"
+                                                           : "w1 (loading axis)",
+        c.strain, c.damage_1, false},
+       {"w2 = w3", c.strain, c.damage_2, false}}};
   io::write_line_plot(damage, stem + "_damage");
   if (!c.cycle.empty()) {
     io::LinePlot perm{who + ": permanent strain",
@@ -90,6 +93,7 @@ nlohmann::json curve_json(const RutDeck& d, const io::DeckTable& deck, const Tes
                    {"test", test_kind_name(d.test.kind)},
                    {"temperature_c", d.temperature_c},
                    {"fabric_delta", d.parameters.anisotropy.delta}, // as given or from the snapshot
+                   {"w1_axis", damage_axis_name(d.parameters.damage.w1_axis)},
                    {"stop_reason", c.stop_reason},
                    {"peak_stress_kpa", c.peak_stress_pa / 1e3},
                    {"strain_at_peak", c.strain_at_peak},
@@ -117,6 +121,7 @@ std::string curve_text(const RutDeck& d, const io::DeckTable& deck, const TestCu
                               deck.source().file, d.temperature_c);
   s += fmt::format("  peak {} stress {:.1f} kPa at strain {:.5g}\n",
                    is_idt(d) ? "horizontal" : "deviator", c.peak_stress_pa / 1e3, c.strain_at_peak);
+  s += fmt::format("  w1 on the {} axis\n", damage_axis_name(d.parameters.damage.w1_axis));
   s += c.damage_onset_strain < 0
            ? std::string("  no damage (w1 stays below 0.001)\n")
            : fmt::format("  damage onset (w1 > 0.001) at strain {:.5g}\n", c.damage_onset_strain);
@@ -217,7 +222,7 @@ Command register_rut(Subcommand app) {
   sub.footer("Deck sections: [material] name; [elastic] poisson, modulus_number, lambda;\n"
              "[surface] cohesion, friction_angle_rad; [anisotropy] delta | angles_deg | snapshot\n"
              "(+ axis, section), xi, mu, zeta, in_loading_surface; [viscoplastic] eta, m, x, l,\n"
-             "alpha; [damage] d11..d23;\n"
+             "alpha; [damage] d11..d23, w1_axis (loading | tensile);\n"
              "[specimen] diameter, thickness (idt) | height; [test] kind, rate ('50 mm/min'),\n"
              "temperature, duration, increments, stop_fraction, confining, deviator, pulse,\n"
              "period, cycles, steps_per_cycle. See inputs/rutting/README.md.\n"

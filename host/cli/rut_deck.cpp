@@ -53,6 +53,7 @@ ModelParameters read_model(const io::DeckTable& root) {
   const io::DeckTable d = root.table("damage");
   p.damage = {d.number("d11"), d.number("d12"), d.number("d13"),
               d.number("d21"), d.number("d22"), d.number("d23")};
+  p.damage.w1_axis = damage_axis_from_name(d.string_or("w1_axis", "loading"));
   validate(p);
   return p;
 }
@@ -140,13 +141,13 @@ std::string model_sections_toml(const ModelParameters& p) {
       "in_loading_surface = {}\n\n"
       "[viscoplastic]\neta = {:.17g}\nm = {:.17g}\nx = {:.17g}\nl = {:.17g}\nalpha = {:.17g}\n\n"
       "[damage]\nd11 = {:.17g}\nd12 = {:.17g}\nd13 = {:.17g}\nd21 = {:.17g}\nd22 = {:.17g}\n"
-      "d23 = {:.17g}\n",
+      "d23 = {:.17g}\nw1_axis = \"{}\"\n",
       p.elastic.poisson, p.elastic.modulus_number, p.elastic.lambda, p.elastic.atmospheric_pa,
       p.surface.cohesion_pa, p.surface.friction_rad, p.anisotropy.delta, p.anisotropy.xi,
       p.anisotropy.mu, p.anisotropy.zeta, p.anisotropy.in_loading_surface ? "true" : "false",
       p.viscoplastic.eta, p.viscoplastic.m, p.viscoplastic.x, p.viscoplastic.l,
       p.viscoplastic.alpha, p.damage.d11, p.damage.d12, p.damage.d13, p.damage.d21, p.damage.d22,
-      p.damage.d23);
+      p.damage.d23, damage_axis_name(p.damage.w1_axis));
 }
 
 } // namespace mixdem::cli

@@ -220,8 +220,11 @@ StepStatus advance_local(const Context& c, const LocalState<T>& n, const Vec3T<T
 template <class T> Vec3T<T> nominal(const DamageParameters& d, const LocalState<T>& s) {
   const std::array<T, 2> w = damage<T>(d, s.k); // eq. (10.50)
   // Strain equivalence: the nominal stress carries (1 - w_i) of the effective one (10.29).
-  return {(1.0 - w[0]) * s.effective(0), (1.0 - w[1]) * s.effective(1),
-          (1.0 - w[1]) * s.effective(2)};
+  const int axis1 = w1_axis_index(d.w1_axis);
+  Vec3T<T> nominal_stress;
+  for (int i = 0; i < 3; ++i)
+    nominal_stress(i) = (1.0 - w[i == axis1 ? 0 : 1]) * s.effective(i);
+  return nominal_stress;
 }
 
 } // namespace

@@ -174,6 +174,12 @@ TestCurve run_lab_test(const Model& model, const LabTest& test, std::size_t max_
   const double duration = cyclic ? test.cycles * test.period_s : test.duration_s;
   if (steps <= 0 || !(duration > 0))
     throw InputError("test", "needs a positive duration and number of increments");
+  if (model.parameters().damage.w1_axis == DamageAxis::tensile && test.kind != TestKind::idt)
+    throw InputError("damage.w1_axis",
+                     fmt::format("'tensile' (w1 on the IDT's horizontal axis) applies only to the "
+                                 "idt test, not {}: the compression tests have no single tensile "
+                                 "axis; use 'loading'",
+                                 test_kind_name(test.kind)));
   const bool strain_controlled = test.kind == TestKind::idt || test.kind == TestKind::uniaxial ||
                                  test.kind == TestKind::triaxial;
   const double dt = duration / static_cast<double>(steps);
@@ -248,6 +254,20 @@ TestCurve run_lab_test(const Model& model, const LabTest& test, std::size_t max_
                                                "cannot go on: the damage parameters drive w to 1 "
                                                "before the end of the test",
                                                state.omega1 >= state.omega2 ? 1 : 2, w, t0));
+      // At or past the peak with the damage growing, a softening faster than the control can
+      // follow leaves no state meeting the conditions (a snap-back of the point, as G-1 with
+      // d12 >= 2 on the IDT's tensile axis): the specimen fails.
+      const Reported now = reported(test.kind, state);
+      if (level >= 8 && strain_controlled && now.stress >= 0 &&
+          now.stress <= curve.peak_stress_pa && state.flow_rate > 0 && w > 0) {
+        curve.stop_reason = fmt::format(
+            "the softening at the peak outran the test's control at t = {:.6g} s (stress "
+            "{:.1f} % of its peak, w1 {:.4f}, w2 {:.4f}): no state meets the conditions, the "
+            "specimen fails",
+            t0, 100 * now.stress / curve.peak_stress_pa, state.omega1, state.omega2);
+        if (curve.time_s.back() < t0) record(t0, state);
+        return curve;
+      }
       if (level >= 8)
         throw NumericalError(fmt::format("the {} test did not converge at t = {:.6g} s (w1 {:.4f}, "
                                          "w2 {:.4f}) even with the step halved 8 times",

@@ -16,6 +16,16 @@ void require(bool ok, const std::string& key, double value, const char* domain) 
 
 } // namespace
 
+DamageAxis damage_axis_from_name(const std::string& name) {
+  for (DamageAxis a : {DamageAxis::loading, DamageAxis::tensile})
+    if (name == damage_axis_name(a)) return a;
+  throw InputError("damage.w1_axis", fmt::format("unknown axis '{}' (loading, tensile)", name));
+}
+
+const char* damage_axis_name(DamageAxis a) {
+  return a == DamageAxis::tensile ? "tensile" : "loading";
+}
+
 void validate(const ModelParameters& p) {
   const double pi = std::acos(-1.0);
   const ElasticParameters& e = p.elastic;

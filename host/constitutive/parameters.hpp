@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the chapter-10 nonlinear elasto-visco-plastic model (Table 10-2's columns), in SI
-// (Pa, s, rad). Principal axis 0 is the loading axis: the fabric's symmetry axis and the direction
-// of damage w1; axes 1 and 2 carry w2 = w3 (seed 10.3.2, axisymmetric specimens).
+// (Pa, s, rad). Principal axis 0 is the loading axis and the fabric's symmetry axis; damage w1 sits
+// on it or, in the IDT, on the horizontal tensile axis 1 (DamageAxis), w2 = w3 on the other two.
 #include <string>
 
 namespace mixdem::constitutive {
@@ -34,10 +34,23 @@ struct ViscoplasticParameters {
   double alpha = 0.0; // Drucker-Prager potential slope (10.23)
 };
 
+// Where w1 acts. (10.27)-(10.31) put it on the loading axis; the seed's IDT findings (Figures
+// 10-3 to 10-5, "G-1 more brittle") need it on the principal tensile direction of the disc's
+// centre, the horizontal axis 1 (docs/seed-notes.md, "Chapter 10 model").
+enum class DamageAxis { loading, tensile };
+
 struct DamageParameters {
   double d11 = 0, d12 = 0, d13 = 1; // w1 = d11 + d12 k^d13 (10.31a)
   double d21 = 0, d22 = 0, d23 = 1; // w2 = w3 = d21 + d22 k^d23 (10.31b)
+  DamageAxis w1_axis = DamageAxis::loading;
 };
+
+// The principal axis that carries w1 (0 loading, 1 the IDT's horizontal axis).
+inline int w1_axis_index(DamageAxis a) {
+  return a == DamageAxis::tensile ? 1 : 0;
+}
+DamageAxis damage_axis_from_name(const std::string& name); // InputError naming damage.w1_axis
+const char* damage_axis_name(DamageAxis a);
 
 struct ModelParameters {
   ElasticParameters elastic;

@@ -75,6 +75,16 @@ TEST(RutCli, ShippedDecksGiveTheJsonContractAndTheSeedFindings) {
   EXPECT_NEAR(g1["damage_1"].back().get<double>() / g1["damage_2"].back().get<double>(), 11.5,
               1e-6);
   EXPECT_GT(g1["peak_stress_kpa"].get<double>(), g2["peak_stress_kpa"].get<double>());
+  EXPECT_LT(g1["strain_at_peak"].get<double>(), g2["strain_at_peak"].get<double>());
+  // G-1 more brittle (w1 on the tensile axis, as shipped): its stress falls by more than 30 %
+  // after the peak (45 % measured), G-2's not at all.
+  for (const nlohmann::json* j : {&g1, &g2})
+    EXPECT_EQ((*j)["w1_axis"], "tensile");
+  const auto drop = [](const nlohmann::json& j) {
+    return 1 - j["stress_kpa"].back().get<double>() / j["peak_stress_kpa"].get<double>();
+  };
+  EXPECT_GT(drop(g1), 0.3);
+  EXPECT_LT(drop(g2), 1e-3);
   ASSERT_TRUE(g1["damage_onset_strain"].is_number());
   EXPECT_TRUE(g2["damage_onset_strain"].is_null() ||
               g2["damage_onset_strain"].get<double>() > g1["damage_onset_strain"].get<double>());
@@ -100,13 +110,17 @@ TEST(RutCli, OutOfDomainParametersAreExit2NamingTheKey) {
       {"poisson = 0.40", "poisson = 0.5"},
       {"modulus_number = 2.2e5", "modulus_number = -2.2e5"},
       {"friction_angle_rad = 0.500", "friction_angle_rad = 1.6"},
-      {"d12 = 1.15|increments = 10000", "d12 = 5|increments = 3000\nstop_fraction = 0"},
+      {"d12 = 1.15|increments = 10000|w1_axis = \"tensile\"",
+       "d12 = 5|increments = 3000\nstop_fraction = 0|w1_axis = \"loading\""},
+      {"w1_axis = \"tensile\"", "w1_axis = \"diagonal\""},
+      {"kind = \"idt\"|diameter = \"100 mm\"\nthickness = \"38.4 mm\"",
+       "kind = \"uniaxial\"|height = \"150 mm\""},
       {"kind = \"idt\"", "kind = \"shear\""},
       {"rate = \"50 mm/min\"", "rate = \"50 mm\""},
       {"increments = 10000", "increments = 10000\nbogus = 1"}};
   const std::vector<std::string> expected{
-      "elastic.poisson", "elastic.modulus_number", "surface.friction_angle",
-      "w1 reaches 1",    "unknown test 'shear'",   "test.rate",
+      "elastic.poisson", "elastic.modulus_number", "surface.friction_angle", "w1 reaches 1",
+      "damage.w1_axis",  "damage.w1_axis",         "unknown test 'shear'",   "test.rate",
       "test.bogus"};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string stem = (dir / "out").string();

@@ -21,11 +21,20 @@ LabTest seed_idt() {
 
 } // namespace
 
+namespace {
+// G-1 for the compression tests, which have no tensile axis: w1 on the loading axis.
+ModelParameters g1_compression() {
+  ModelParameters p = table_10_2(SeedMixture::g1);
+  p.damage.w1_axis = DamageAxis::loading;
+  return p;
+}
+} // namespace
+
 TEST(LabTest, UniaxialElasticTestFollowsTheLadeNelsonSecantClosedForm) {
   // Without flow (eta huge) the uniaxial stress is sigma = E(sigma) eps with the Lade-Nelson
   // modulus (10.13) at sigma: E = M pa ((I1'/pa)^2 + R J2/pa^2)^lambda, I1' = 3 c cot(phi) +
   // sigma (compression +), J2 = sigma^2 / 3, R = 6 (1 + nu) / (1 - 2 nu).
-  ModelParameters p = table_10_2(SeedMixture::g1);
+  ModelParameters p = g1_compression();
   p.viscoplastic.eta = 1e300;
   LabTest t;
   t.kind = TestKind::uniaxial;
@@ -43,7 +52,7 @@ TEST(LabTest, UniaxialElasticTestFollowsTheLadeNelsonSecantClosedForm) {
 }
 
 TEST(LabTest, ElasticStressCyclesLeaveNoPermanentStrain) {
-  ModelParameters p = table_10_2(SeedMixture::g1);
+  ModelParameters p = g1_compression();
   LabTest t;
   t.kind = TestKind::repeated;
   t.confining_pa = 1e5;
@@ -57,7 +66,7 @@ TEST(LabTest, ElasticStressCyclesLeaveNoPermanentStrain) {
 TEST(LabTest, CreepHardeningFollowsTheClosedFormOfEq1039) {
   // Constant stress above yield, no damage: f is constant, so k' = (f/eta)^m / (x + k) (l = 1)
   // integrates to k = -x + sqrt(x^2 + 2 (f/eta)^m t).
-  ModelParameters p = table_10_2(SeedMixture::g1);
+  ModelParameters p = g1_compression();
   p.damage = {0, 0, 1, 0, 0, 1};
   p.viscoplastic = {1e3, 1.0, 1.0, 1.0, 0.2};
   LabTest t;
@@ -105,26 +114,51 @@ TEST(LabTest, SeedIdtFindingsForG1AndG2) {
   EXPECT_LT(g1.strain_at_peak, g2.strain_at_peak);
 }
 
-// "G-1 more brittle, quicker stress drop after the peak" (seed 10.6.2) does not follow from Table
-// 10-2 as the decks read it: the IDT reports the horizontal stress, which carries w2 = w3 (d22 =
-// 0.1), while the large w1 (d12 = 1.15) sits on the vertical loading axis. With w1 on the tensile
-// axis (the d1x and d2x rows swapped: the same in the IDT, whose third axis carries no stress) the
-// drop appears (docs/seed-notes.md, measured with 10^4 increments: 3 % against 45 %).
+// "G-1 more brittle, quicker stress drop after the peak" (seed 10.6.2) follows from Table 10-2
+// only with w1 on the IDT's horizontal (tensile) axis, the reading table_10_2() and the shipped
+// decks take: the IDT reports the horizontal stress, and with w1 on the vertical loading axis of
+// (10.27)-(10.31) it carries only w2 (d22 = 0.1) and hardly drops (docs/seed-notes.md: 3 % against
+// 45 % with 10^4 increments). G-2 flows too little to damage under either reading.
 TEST(LabTest, G1StressDropsAfterThePeakOnlyWithW1OnTheTensileAxis) {
   const auto drop = [](const ModelParameters& p) {
     const TestCurve c = run_lab_test(Model(p), seed_idt());
     return 1.0 - c.stress_pa.back() / c.peak_stress_pa;
   };
   ModelParameters g1 = table_10_2(SeedMixture::g1);
+  ASSERT_EQ(g1.damage.w1_axis, DamageAxis::tensile);
+  EXPECT_GT(drop(g1), 0.3);
+  const ModelParameters tensile = g1;
+  g1.damage.w1_axis = DamageAxis::loading;
   EXPECT_LT(drop(g1), 0.1);
+  // In the IDT, whose third axis carries no stress, w1 on the tensile axis is the same as the d1x
+  // and d2x rows swapped on the loading axis.
   std::swap(g1.damage.d11, g1.damage.d21);
   std::swap(g1.damage.d12, g1.damage.d22);
   std::swap(g1.damage.d13, g1.damage.d23);
-  EXPECT_GT(drop(g1), 0.3);
+  const TestCurve a = run_lab_test(Model(tensile), seed_idt());
+  const TestCurve b = run_lab_test(Model(g1), seed_idt());
+  ASSERT_EQ(a.stress_pa.size(), b.stress_pa.size());
+  for (std::size_t i = 0; i < a.stress_pa.size(); i += 100)
+    EXPECT_NEAR(a.stress_pa[i], b.stress_pa[i], 1e-9 * a.peak_stress_pa) << i;
+  const ModelParameters g2 = table_10_2(SeedMixture::g2);
+  EXPECT_LT(drop(g2), 1e-3);
+}
+
+TEST(LabTest, TensileDamageAxisIsRefusedOutsideTheIdt) {
+  LabTest t;
+  t.kind = TestKind::uniaxial;
+  t.strain_rate = 1e-3;
+  t.duration_s = 1;
+  try {
+    run_lab_test(Model(table_10_2(SeedMixture::g1)), t);
+    FAIL();
+  } catch (const mixdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damage.w1_axis"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LabTest, RepeatedLoadingAccumulatesPermanentStrainAndIsDeterministic) {
-  ModelParameters p = table_10_2(SeedMixture::g1);
+  ModelParameters p = g1_compression();
   LabTest t;
   t.kind = TestKind::repeated;
   t.confining_pa = 1e5;
@@ -142,7 +176,8 @@ TEST(LabTest, RepeatedLoadingAccumulatesPermanentStrainAndIsDeterministic) {
 
 TEST(LabTest, DamageReachingOneIsAnInputError) {
   ModelParameters p = table_10_2(SeedMixture::g1);
-  p.damage.d12 = 5; // w1 = 5 k^0.3 reaches 1 at k = 0.0047, within the 3 s
+  p.damage.w1_axis = DamageAxis::loading; // the vertical axis keeps a solution up to w1 = 1
+  p.damage.d12 = 5;                       // w1 = 5 k^0.3 reaches 1 at k = 0.0047, within the 3 s
   LabTest t = seed_idt();
   t.stop_fraction = 0; // run on past the peak
   try {
@@ -153,4 +188,18 @@ TEST(LabTest, DamageReachingOneIsAnInputError) {
   } catch (const std::exception& e) {
     FAIL() << e.what();
   }
+}
+
+// With w1 on the tensile axis a fast damage (d12 = 5) makes the centre point snap back at the peak:
+// past it the horizontal stress would need the ram to reverse. A stated stop with the curve kept.
+TEST(LabTest, SnapBackAtThePeakIsAStatedStop) {
+  ModelParameters p = table_10_2(SeedMixture::g1);
+  p.damage.d12 = 5;
+  LabTest t = seed_idt();
+  t.stop_fraction = 0;
+  const TestCurve c = run_lab_test(Model(p), t);
+  EXPECT_NE(c.stop_reason.find("specimen fails"), std::string::npos) << c.stop_reason;
+  EXPECT_LT(c.time_s.back(), 0.5 * t.duration_s);
+  EXPECT_GT(c.damage_1.back(), 0.1);
+  EXPECT_GE(c.stress_pa.back(), 0.99 * c.peak_stress_pa);
 }
