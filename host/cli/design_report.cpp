@@ -222,12 +222,12 @@ std::string design_text(const DesignDeck& deck, const mix::DesignReport& r) {
   if (r.master_curve) {
     // The design fits with the polynomial shift (MixtureFitOptions default): c1, c2 = a1, a2.
     const mix::SigmoidParameters& s = r.master_curve->curve.sigmoid;
-    const mix::ShiftFactor& a = r.master_curve->curve.shift;
+    const mix::ShiftFactor& shift = r.master_curve->curve.shift;
     o += fmt::format(
         "  master curve at {:.1f} C: log10|E*| (Pa) = {:.4f} + {:.4f} / (1 + exp({:.4f} "
         "{:+.4f} log10 fr)), log a(T) = {:.5g} dT {:+.5g} dT^2; log R2 {:.4f}\n",
-        units::k_to_c(a.reference_temperature_k), s.delta, s.alpha, s.beta, s.gamma, a.c1, a.c2,
-        r.master_curve->log_r2);
+        units::k_to_c(shift.reference_temperature_k), s.delta, s.alpha, s.beta, s.gamma, shift.c1,
+        shift.c2, r.master_curve->log_r2);
   }
   o += "\nStep 6  Agency checks of the final design\n";
   o += check_lines(f.checks);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -244,10 +245,23 @@ BenchSpec read_bench_deck(const io::DeckTable& root) {
       throw t.error("duration", fmt::format("{:g} s holds {:.3g} periods; a sine needs at least 2 "
                                             "for the steady-state fit",
                                             l.duration, l.duration * l.frequency));
+    // The amplitude and phase fit needs the sine sampled, not aliased.
+    if (l.frequency * l.time_step > 1.0 / kMinStepsPerPeriod)
+      throw t.error("time_step",
+                    fmt::format("{:g} s gives {:.3g} steps a period of the {:g} Hz sine; at least "
+                                "{} are needed (time_step <= {:g} s)",
+                                l.time_step, 1.0 / (l.frequency * l.time_step), l.frequency,
+                                kMinStepsPerPeriod, 1.0 / (kMinStepsPerPeriod * l.frequency)));
   } else if (t.has("frequency")) {
     throw t.error("frequency", "only for history = \"sine\"");
   }
   l.initial_overlap = t.optional_si_number("initial_overlap", Dimension::Length).value_or(0.0);
+  const double smaller = std::min(spec.radius_a, spec.radius_b);
+  if (l.initial_overlap >= smaller)
+    throw t.error("initial_overlap",
+                  fmt::format("{:g} m must be below the smaller radius {:g} m (past it one ball's "
+                              "centre lies inside the other)",
+                              l.initial_overlap, smaller));
   root.finish();
   return spec;
 }

@@ -56,6 +56,8 @@ struct BenchResult {
 
 constexpr long kMaxPoints = 10000;
 constexpr long kMaxSteps = 20000000;
+// A sine history needs this many steps a period for its amplitude and phase fit.
+constexpr int kMinStepsPerPeriod = 20;
 
 BenchResult run_bench(const BenchSpec& spec);
 

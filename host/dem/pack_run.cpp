@@ -5,6 +5,7 @@
 #include "host/dem/restart_model.hpp"
 #include "host/dem/snapshot.hpp"
 #include "host/io/atomic_file.hpp"
+#include "host/io/earlier_run.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
 
@@ -14,6 +15,7 @@
 #include <climits>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 namespace mixdem::dem {
 
@@ -165,6 +167,23 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
     throw InputError("output.directory", "cannot create '" + dir.string() + "': " + ec.message());
   io::remove_stale_temporaries(dir.string());
   const std::string checkpoint = (dir / "checkpoint.h5").string();
+  // An earlier run's results would outlive a fault of this one: set aside in previous/, except
+  // what a restart in this folder continues (its checkpoint and snapshot series).
+  const bool continues_here =
+      options.restart && fs::equivalent(fs::path(*options.restart).parent_path(), dir, ec);
+  const std::size_t set_aside = io::set_aside_earlier_run(
+      dir,
+      [&](const std::string& name) {
+        const bool series = name == "snapshots.xdmf" || (name.rfind("snapshot_", 0) == 0 &&
+                                                         fs::path(name).extension() == ".h5");
+        if (series) return !continues_here;
+        return name == "results.json" || name == "particles.csv" || name == "final.h5" ||
+               name == "final.xdmf" || name == "checkpoint.h5";
+      },
+      options.restart ? fs::path(*options.restart) : fs::path(), "output.directory");
+  if (set_aside > 0 && options.progress)
+    std::cerr << fmt::format("mixdem: note: {} files of an earlier run in {} moved to {}\n",
+                             set_aside, dir.string(), (dir / "previous").string());
   std::optional<long> last_checkpoint;
 
   const long start_cycle = sim->cycle_count();
@@ -276,6 +295,7 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
   j["cycles"] = sim->cycle_count();
   j["cycles_this_run"] = cycles_run;
   j["restarted_from_cycle"] = start_cycle;
+  j["earlier_run_files_set_aside"] = set_aside; // moved to previous/ before this run wrote
   j["time_step_s"] = sim->time_step();
   j["critical_time_step_s"] = sim->critical_time_step();
   j["physical_time"] = sim->physical_time();

@@ -194,10 +194,12 @@ TEST(ClumpLibrary, RegenerationIsDeterministicSlow) {
     for (const nlohmann::json& row : rows) {
       if (row.at("spheres").get<int>() != 14) continue;
       EXPECT_GT(row.at("view_iou").get<double>(), 0.8);
-      for (const nlohmann::json& t : j.at("templates"))
-        if (t.at("group") == row.at("group"))
+      for (const nlohmann::json& t : j.at("templates")) {
+        if (t.at("group") == row.at("group")) {
           EXPECT_NEAR(row.at("angularity_index").get<double>(),
                       t.at("angularity_index").get<double>(), 1e-9);
+        }
+      }
     }
   }
   fs::remove_all(a + "_bad");

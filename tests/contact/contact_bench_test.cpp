@@ -127,6 +127,24 @@ TEST(ContactBench, BadLoadsNameTheKey) {
                        "dwell = 3\n")
                 .find("load.dwell"),
             std::string::npos);
+  // 1e9 Hz at 1e-4 s steps: 1e-5 steps a period, an aliased record (at least 20 are needed).
+  const std::string aliased =
+      message_of(burgers_contact + sine + "frequency = 1e9\nduration = 5\ntime_step = 1e-4\n");
+  EXPECT_NE(aliased.find("load.time_step"), std::string::npos) << aliased;
+  EXPECT_NE(aliased.find("at least 20"), std::string::npos) << aliased;
+  // 25 steps a period are accepted, 19.9 are not.
+  EXPECT_EQ(
+      message_of(burgers_contact + sine + "frequency = 400\nduration = 0.01\ntime_step = 1e-4\n"),
+      "");
+  EXPECT_NE(
+      message_of(burgers_contact + sine + "frequency = 502\nduration = 0.01\ntime_step = 1e-4\n")
+          .find("load.time_step"),
+      std::string::npos);
+  // An initial overlap past the smaller radius (2 mm) puts a centre inside the other ball.
+  EXPECT_NE(message_of(burgers_contact + sine +
+                       "frequency = 1\nduration = 5\ntime_step = 1e-4\ninitial_overlap = 0.002\n")
+                .find("load.initial_overlap"),
+            std::string::npos);
   EXPECT_NE(message_of("[contact]\nlaw = \"linear\"\nradius_a = 0.002\nradius_b = 0.002\n" + sine +
                        "frequency = 1\nduration = 5\ntime_step = 1e-4\n")
                 .find("contact.young_modulus"),
