@@ -27,6 +27,7 @@ struct FitOptions {
   double calibration_hz = 1.0;
   std::string contact_length;
   double poisson = 0.5;
+  bool poisson_given = false;
   std::vector<double> at;
   std::string temperature;
   std::string output;
@@ -108,12 +109,15 @@ int run_fit(const FitOptions& o, const CliContext& ctx) {
                      fmt::format("must be > 0, got {:g}", o.calibration_hz));
   for (double f : o.at)
     if (!(f > 0.0)) throw InputError("--at", fmt::format("frequencies must be > 0, got {:g}", f));
+  if (o.poisson_given && o.contact_length.empty())
+    throw InputError("--poisson", "applies to the micro parameters of eqs. (9.7a-d), which need "
+                                  "--contact-length too");
   std::optional<double> length;
   if (!o.contact_length.empty()) {
+    // A bare number is metres; the unit parser reports a malformed or overflowing number.
     const bool bare = o.contact_length.find_first_not_of("0123456789.eE+-") == std::string::npos;
-    length =
-        bare ? std::stod(o.contact_length)
-             : math::units::parse_quantity(o.contact_length, Dimension::Length, "--contact-length");
+    length = math::units::parse_quantity(o.contact_length + (bare ? " m" : ""), Dimension::Length,
+                                         "--contact-length");
   }
   const Selection sel = read_points(o);
   contact::MacroBurgers macro;
@@ -212,13 +216,15 @@ Command register_burgers(Subcommand app) {
       "Frequency (Hz) whose |E*| and phase give K_k, C_k in the seed method (default 1)");
   fit.add_option("--contact-length", o->contact_length,
                  "L = R_A + R_B for eqs. (9.7a-d), e.g. 4mm (a bare number is m)");
-  fit.add_option("--poisson", o->poisson, "Poisson's ratio of eqs. (9.7a-d) (default 0.5)");
+  const Option poisson =
+      fit.add_option("--poisson", o->poisson, "Poisson's ratio of eqs. (9.7a-d) (default 0.5)");
   fit.add_option("--at", o->at, "Frequencies (Hz) to predict |E*| and phase at, e.g. 10,5,0.5")
       .delimiter(',');
   fit.add_option("--temperature", o->temperature,
                  "Temperature to pick from a multi-temperature file, e.g. 70F");
   fit.add_option("-o,--output", o->output, "Write the micro parameters as a [contact] TOML table");
-  return {sub, [fit, o](const CliContext& ctx) {
+  return {sub, [fit, o, poisson](const CliContext& ctx) {
+            o->poisson_given = poisson.given();
             if (fit.parsed()) return run_fit(*o, ctx);
             return 2;
           }};

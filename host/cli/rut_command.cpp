@@ -7,6 +7,7 @@
 #include "host/constitutive/idt_fit.hpp"
 #include "host/io/atomic_file.hpp"
 #include "host/io/line_plot.hpp"
+#include "host/io/toml_text.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
 
@@ -165,6 +166,13 @@ IdtRecord read_idt_csv(const std::string& path) {
   return r;
 }
 
+// A file name for a TOML comment: a line break in it would end the comment.
+std::string comment_text(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+
 int run_fit(const FitOptions& o, const CliContext& ctx) {
   const io::DeckTable start_deck = io::load_deck(o.start);
   const RutDeck start = read_rut_deck(start_deck);
@@ -175,15 +183,16 @@ int run_fit(const FitOptions& o, const CliContext& ctx) {
   const IdtFit fit = fit_idt(data, start.parameters);
   const std::string toml = fmt::format(
       "# Fitted by mixdem {} rut fit from {} (start {}): elastic RMSE {:.4g} kPa on {} rows,\n"
-      "# whole-curve RMSE {:.4g} kPa on {} rows.\n[material]\nname = \"{}\"\n\n{}\n"
+      "# whole-curve RMSE {:.4g} kPa on {} rows.\n[material]\nname = {}\n\n{}\n"
       "[specimen]\ndiameter = \"{:.17g} m\"\nthickness = \"{:.17g} m\"\n\n"
       "[test]\nkind = \"idt\"\nrate = \"{:.17g} m/s\"\ntemperature = \"{:.17g} C\"\n"
       "duration = \"{:.17g} s\"\n",
-      version_string, o.data, o.start, fit.elastic.rmse_pa / 1e3, fit.elastic.points,
-      fit.viscoplastic.rmse_pa / 1e3, fit.viscoplastic.points,
-      start.name.empty() ? "fitted" : start.name + " (fitted)", model_sections_toml(fit.parameters),
-      diameter, thickness, start.ram_rate_m_per_s > 0 ? start.ram_rate_m_per_s : 50e-3 / 60,
-      start.temperature_c, data.time_s.back());
+      version_string, comment_text(o.data), comment_text(o.start), fit.elastic.rmse_pa / 1e3,
+      fit.elastic.points, fit.viscoplastic.rmse_pa / 1e3, fit.viscoplastic.points,
+      io::toml_string(start.name.empty() ? "fitted" : start.name + " (fitted)"),
+      model_sections_toml(fit.parameters), diameter, thickness,
+      start.ram_rate_m_per_s > 0 ? start.ram_rate_m_per_s : 50e-3 / 60, start.temperature_c,
+      data.time_s.back());
   if (!o.output.empty()) io::write_file_atomically(o.output, toml);
   if (ctx.json) {
     const ModelParameters& p = fit.parameters;

@@ -107,6 +107,15 @@ RutDeck read_rut_deck(const io::DeckTable& root) {
     if (test.increments < 10 || test.increments > 10000000)
       throw t.error("increments", fmt::format("{} must be in [10, 1e7]", test.increments));
   }
+  // The ram's whole travel as a strain: below 1e-7 nothing is measured; above 1 the specimen is
+  // crushed flat, far past what the model describes.
+  const double travel = test.strain_rate * test.duration_s;
+  if (strain_controlled && !(travel >= 1e-7 && travel <= 1))
+    throw t.error("rate", fmt::format("{} over {:g} s strains the specimen by {:.3g} ({} {:g} mm); "
+                                      "the rate x duration over it must lie in [1e-7, 1]",
+                                      t.string("rate"), test.duration_s, travel,
+                                      idt ? "diameter" : "height",
+                                      1e3 * (idt ? d.diameter_m : d.height_m)));
   if (test.kind == TestKind::triaxial || test.kind == TestKind::creep ||
       test.kind == TestKind::repeated) {
     test.confining_pa = t.quantity("confining", Dimension::Pressure);

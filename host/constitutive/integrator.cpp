@@ -1,5 +1,8 @@
 #include "host/constitutive/integrator.hpp"
 
+#include "math/error.hpp"
+
+#include <fmt/format.h>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
@@ -233,6 +236,17 @@ Model::Model(const ModelParameters& parameters, IntegrationOptions options)
     : m_p(parameters), m_options(options) {
   validate(m_p);
   m_k = model_constants(m_p);
+  // No asphalt mixture is stiffer than its aggregate (~100 GPa); a modulus number, cohesion or
+  // lambda giving E(0) of (10.13) above 1000 GPa leaves no increment that converges.
+  const double e0 = lade_nelson_modulus<double>(m_p, m_k, Eigen::Vector3d::Zero());
+  if (!(e0 <= 1e12))
+    throw InputError(
+        "elastic.modulus_number",
+        fmt::format("{:g} gives the modulus (10.13) at zero stress E = {:.3g} Pa (with "
+                    "lambda {:g}, cohesion {:g} Pa, friction angle {:g} rad), above "
+                    "1000 GPa",
+                    m_p.elastic.modulus_number, e0, m_p.elastic.lambda, m_p.surface.cohesion_pa,
+                    m_p.surface.friction_rad));
 }
 
 StepResult Model::advance(const MaterialState& from, const Eigen::Vector3d& strain, double dt,

@@ -31,7 +31,9 @@ void validate(const ModelParameters& p) {
   const ElasticParameters& e = p.elastic;
   require(e.modulus_number > 0, "elastic.modulus_number", e.modulus_number, "> 0");
   require(e.poisson > -1 && e.poisson < 0.5, "elastic.poisson", e.poisson, "in (-1, 0.5)");
-  require(std::isfinite(e.lambda), "elastic.lambda", e.lambda, "finite");
+  // E grows as |sigma|^(2 lambda) at large stress: from lambda = 0.5 on, the secant law
+  // sigma = E(sigma) eps (10.42) no longer gives one stress for each strain.
+  require(e.lambda < 0.5, "elastic.lambda", e.lambda, "< 0.5");
   require(e.atmospheric_pa > 0, "elastic.atmospheric_pressure", e.atmospheric_pa, "> 0");
   require(p.surface.cohesion_pa > 0, "surface.cohesion", p.surface.cohesion_pa, "> 0");
   require(p.surface.friction_rad >= 0 && p.surface.friction_rad < pi / 2, "surface.friction_angle",

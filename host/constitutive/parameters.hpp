@@ -61,8 +61,9 @@ struct ModelParameters {
 };
 
 // Throws InputError naming the deck key (e.g. "elastic.poisson") and value for a parameter out of
-// its domain: M <= 0, nu outside (-1, 0.5), phi outside [0, pi/2), c <= 0, eta, x <= 0, m, l <= 0,
-// delta outside [0, 1), d11 or d21 outside [0, 1), negative damage rates or exponents <= 0.
+// its domain: M <= 0, nu outside (-1, 0.5), lambda >= 0.5, phi outside [0, pi/2), c <= 0, eta, x <=
+// 0, m, l <= 0, delta outside [0, 1), d11 or d21 outside [0, 1), negative damage rates or exponents
+// <= 0.
 void validate(const ModelParameters& p);
 
 } // namespace mixdem::constitutive

@@ -69,6 +69,8 @@ io::DeckTable parent_table(const io::DeckTable& root, const KeyPath& path,
   return t;
 }
 
+constexpr std::int64_t kMaxAxisLevels = 1000000;
+
 AxisRange read_range(const io::DeckTable& axis, const char* key, bool need_count) {
   const io::DeckTable r = axis.table(key);
   AxisRange range;
@@ -85,6 +87,8 @@ AxisRange read_range(const io::DeckTable& axis, const char* key, bool need_count
     const std::int64_t count = r.integer("count");
     if (count < 1)
       throw r.error("count", fmt::format("a range with {} values has none to run", count));
+    if (count > kMaxAxisLevels) // the levels are held in memory
+      throw r.error("count", fmt::format("{} values; at most {} an axis", count, kMaxAxisLevels));
     range.count = static_cast<std::size_t>(count);
   } else if (r.has("count")) {
     throw r.error("count", "not used by a Latin hypercube (its samples set the number of cases)");
@@ -278,6 +282,18 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
       if (d.axes[i].name == d.axes[j].name)
         throw root.error("axis", "two axes share the column name \"" + d.axes[i].name +
                                      "\" (give one a name = \"...\")");
+  // Bounded before any case is made: each case of the cases engine is a process and a folder,
+  // a Latin hypercube is held in memory whole, the vectorised factorial streams its cases.
+  double total = latin ? static_cast<double>(d.samples) : 1.0;
+  if (!latin)
+    for (const Axis& a : d.axes)
+      total *= static_cast<double>(a.levels.size());
+  const double limit = d.engine == Engine::cases ? 1e6 : latin ? 1e7 : 1e12;
+  if (total > limit) {
+    const std::string what = fmt::format("{:.4g} cases; at most {:g} with {} and the {} engine",
+                                         total, limit, plan, engine);
+    throw latin ? s.error("samples", what) : root.error("axis", what);
+  }
   root.finish();
   return d;
 }

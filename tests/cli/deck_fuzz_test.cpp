@@ -1,8 +1,12 @@
 // The CLI's deck and table readers under seeded random mutation of the shipped inputs
-// (tests/support/reader_fuzz.hpp): the appendix-C design deck, the clump population deck and
-// every CSV table a calculator reads, each mutated text read or refused with an InputError.
+// (tests/support/reader_fuzz.hpp): the appendix-C design deck, the clump population deck, the
+// rut and contact decks and every CSV table a calculator reads, each mutated text read or
+// refused with an InputError.
 #include "host/cli/csv_columns.hpp"
 #include "host/cli/design_deck.hpp"
+#include "host/cli/rut_deck.hpp"
+#include "host/constitutive/integrator.hpp"
+#include "host/contact/contact_bench.hpp"
 #include "host/io/deck.hpp"
 #include "host/shape/population.hpp"
 #include "mixdesign/text_file.hpp"
@@ -27,6 +31,22 @@ TEST(ReaderFuzz, DesignAndPopulationDecks) {
       {input("clumps/population_example.toml")}, 1500, 12, [](const std::string& t) {
         const mixdem::io::DeckTable deck = mixdem::io::parse_deck(t, "p.toml");
         mixdem::shape::read_population_spec(deck.table("population"));
+      });
+}
+
+TEST(ReaderFuzz, RutAndContactDecks) {
+  // The rut deck's model is built too: Model checks what the reader alone cannot (E at zero
+  // stress).
+  mixdem::test::fuzz_reader({input("rutting/g1.toml"), input("rutting/g2.toml")}, 800, 14,
+                            [](const std::string& t) {
+                              const mixdem::cli::RutDeck d =
+                                  mixdem::cli::read_rut_deck(mixdem::io::parse_deck(t, "r.toml"));
+                              const mixdem::constitutive::Model m(d.parameters);
+                            });
+  mixdem::test::fuzz_reader(
+      {input("contact/burgers_sine.toml"), input("contact/parallel_bond_tension.toml")}, 800, 15,
+      [](const std::string& t) {
+        mixdem::contact::read_bench_deck(mixdem::io::parse_deck(t, "c.toml"));
       });
 }
 

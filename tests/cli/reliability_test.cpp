@@ -3,8 +3,10 @@
 // failure with and without --json (0 success, 2 bad input, 3 numerical failure of valid input),
 // bounded sizes, and messages that name the option at fault.
 #include "tests/support/run_mixdem.hpp"
+#include "tests/support/text_edit.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/stat.h>
 
 #include <cstdlib>
@@ -160,6 +162,19 @@ TEST(ReliabilityCli, BadOptionValuesNameTheOptionAndTheLimits) {
       {"clump make --views a.png b.png c.png --size '1e300 m' -o t.toml",
        "--size: '1e300 m' is outside the sieve sizes a clump can model (1 um to 1 m)"},
       {"clump library --size '0 mm' -o lib", "--size: '0 mm' is outside"},
+      // burgers fit: --poisson only acts on the micro parameters; a malformed bare length.
+      {"burgers fit " + in("inputs/mastercurve/table_9_3_estar.csv") +
+           " --temperature 70F --poisson 0.3",
+       "--poisson: applies to the micro parameters of eqs. (9.7a-d), which need --contact-length"},
+      {"burgers fit " + in("inputs/mastercurve/table_9_3_estar.csv") +
+           " --temperature 70F --contact-length .",
+       "--contact-length"},
+      {"burgers fit " + in("inputs/mastercurve/table_9_3_estar.csv") +
+           " --temperature 70F --contact-length 1e400",
+       "--contact-length"},
+      {"burgers fit " + in("inputs/mastercurve/table_9_3_estar.csv") +
+           " --temperature 70F --contact-length 4mm --poisson 0.7",
+       "--poisson: must be in [0, 0.5], got 0.7"},
       {"clump make --views a.png b.png c.png --size 9.5mm -o t.toml --resolution 100000",
        "--resolution: must lie in [4, 200] voxels along the longest extent, got 100000"},
   };
@@ -226,3 +241,19 @@ TEST(ReliabilityCli, MeasureRefusesWhatItCannotMeasure) {
                    c.message, c.args);
 }
 #endif
+
+// Class 10: a cap is stated, not silent. --spheres above what adds volume at the resolution is
+// capped with a warning naming both numbers; the template holds the capped count.
+TEST(ReliabilityCli, CappedSphereCountIsAStatedWarning) {
+  TempDir dir("rel_cap");
+  const std::string views = in("inputs/clumps/views/ai450-525_1_front.png") + " " +
+                            in("inputs/clumps/views/ai450-525_1_side.png") + " " +
+                            in("inputs/clumps/views/ai450-525_1_top.png");
+  const RunResult r = run_mixdem("clump make --size 9.5mm --resolution 12 --spheres 100000 -o " +
+                                 dir.file("c.toml") + " --json --views " + views);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("mixdem: warning: --spheres 100000: only "), std::string::npos) << r.err;
+  const int spheres = mixdem::test::parse_json(r.out)["spheres"].get<int>();
+  EXPECT_LT(spheres, 100000);
+  EXPECT_NE(r.err.find("the template has " + std::to_string(spheres)), std::string::npos) << r.err;
+}

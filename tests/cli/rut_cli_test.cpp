@@ -106,28 +106,37 @@ TEST(RutCli, WritesCsvAndPlotsDeterministically) {
 
 TEST(RutCli, OutOfDomainParametersAreExit2NamingTheKey) {
   const fs::path dir = fresh_dir("mixdem_rut_cli_bad");
-  const std::vector<std::pair<std::string, std::string>> cases{
-      {"poisson = 0.40", "poisson = 0.5"},
-      {"modulus_number = 2.2e5", "modulus_number = -2.2e5"},
-      {"friction_angle_rad = 0.500", "friction_angle_rad = 1.6"},
+  const struct {
+    std::string from, to, message;
+  } cases[] = {
+      {"poisson = 0.40", "poisson = 0.5", "elastic.poisson"},
+      {"modulus_number = 2.2e5", "modulus_number = -2.2e5", "elastic.modulus_number"},
+      {"friction_angle_rad = 0.500", "friction_angle_rad = 1.6", "surface.friction_angle"},
       {"d12 = 1.15|increments = 10000|w1_axis = \"tensile\"",
-       "d12 = 5|increments = 3000\nstop_fraction = 0|w1_axis = \"loading\""},
-      {"w1_axis = \"tensile\"", "w1_axis = \"diagonal\""},
+       "d12 = 5|increments = 3000\nstop_fraction = 0|w1_axis = \"loading\"", "w1 reaches 1"},
+      {"w1_axis = \"tensile\"", "w1_axis = \"diagonal\"", "damage.w1_axis: unknown axis"},
       {"kind = \"idt\"|diameter = \"100 mm\"\nthickness = \"38.4 mm\"",
-       "kind = \"uniaxial\"|height = \"150 mm\""},
-      {"kind = \"idt\"", "kind = \"shear\""},
-      {"rate = \"50 mm/min\"", "rate = \"50 mm\""},
-      {"increments = 10000", "increments = 10000\nbogus = 1"}};
-  const std::vector<std::string> expected{
-      "elastic.poisson", "elastic.modulus_number", "surface.friction_angle", "w1 reaches 1",
-      "damage.w1_axis",  "damage.w1_axis",         "unknown test 'shear'",   "test.rate",
-      "test.bogus"};
-  for (std::size_t i = 0; i < cases.size(); ++i) {
+       "kind = \"uniaxial\"|height = \"150 mm\"", "damage.w1_axis: 'tensile'"},
+      {"kind = \"idt\"", "kind = \"shear\"", "unknown test 'shear'"},
+      {"rate = \"50 mm/min\"", "rate = \"50 mm\"", "test.rate"},
+      {"increments = 10000", "increments = 10000\nbogus = 1", "test.bogus"},
+      // Nothing to measure, or a specimen crushed flat: the ram travel as a strain is bounded.
+      {"rate = \"50 mm/min\"", "rate = \"1e300 mm/min\"",
+       "test.rate: 1e300 mm/min over 3 s strains the specimen by"},
+      {"duration = \"3 s\"", "duration = \"1e-300 s\"", "test.rate"},
+      {"diameter = \"100 mm\"", "diameter = \"1e-300 mm\"", "test.rate"},
+      // These ended as "did not converge" (exit 3) at the first increment.
+      {"lambda = -0.154", "lambda = 1e300",
+       "elastic.lambda: 1e+300 is out of its domain: must be < 0.5"},
+      {"modulus_number = 2.2e5", "modulus_number = 1e300",
+       "elastic.modulus_number: 1e+300 gives the modulus (10.13) at zero stress"},
+      {"cohesion = \"1000 kPa\"", "cohesion = \"1e-300 Pa\"", "elastic.modulus_number"},
+  };
+  for (const auto& c : cases) {
     const std::string stem = (dir / "out").string();
-    const RunResult r =
-        run_mixdem("rut " + g1_with(dir, cases[i].first, cases[i].second) + " -o " + stem);
-    EXPECT_EQ(r.status, 2) << cases[i].second << ": " << r.err;
-    EXPECT_NE(r.err.find(expected[i]), std::string::npos) << r.err;
+    const RunResult r = run_mixdem("rut " + g1_with(dir, c.from, c.to) + " -o " + stem);
+    EXPECT_EQ(r.status, 2) << c.to << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_FALSE(fs::exists(stem + ".csv"));
   }
@@ -152,14 +161,18 @@ TEST(RutCli, FitRecoversTheElasticParametersOfARecordMadeByTheModel) {
     csv << sim["time_s"][i].get<double>() << "," << load << "," << u << "," << v << "\n";
   }
   std::ofstream(dir / "idt.csv") << csv.str();
-  const std::string start = g1_with(dir, "modulus_number = 2.2e5", "modulus_number = 1e5");
+  // A name with a quote and a backslash: the fitted deck must still parse (it is escaped).
+  const std::string start = g1_with(dir, "modulus_number = 2.2e5|name = \"G-1\"",
+                                    "modulus_number = 1e5|name = 'G-1 \"lab\" \\ 2'");
   const std::string fitted = (dir / "fitted.toml").string();
   const nlohmann::json f = json_of(run_mixdem("rut fit " + (dir / "idt.csv").string() +
                                               " --start " + start + " -o " + fitted + " --json"));
   EXPECT_NEAR(f["poisson"].get<double>(), 0.40, 1e-4);
   EXPECT_NEAR(f["modulus_number"].get<double>(), 2.2e5, 0.02 * 2.2e5);
   EXPECT_NEAR(f["lambda"].get<double>(), -0.154, 0.01);
-  EXPECT_EQ(run_mixdem("rut " + fitted).status, 0); // the fitted deck runs
+  const RunResult again = run_mixdem("rut " + fitted + " --json"); // the fitted deck runs
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(parse_json(again.out)["material"], "G-1 \"lab\" \\ 2 (fitted)");
   fs::remove_all(dir);
 }
 

@@ -97,3 +97,18 @@ TEST(SweepDeck, BadOptionsAreRefusedBeforeAnything) {
     EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
   }
 }
+
+// A Latin hypercube of 1e9 samples ran on until killed; sizes are now bounded before any case.
+TEST(SweepDeck, CaseCountsAreBounded) {
+  const std::string air = "[[axis]]\nkey = \"volumetrics.air_voids\"\n";
+  expect_refused(deck_with("plan = \"latin-hypercube\"\nsamples = 1000000000\n",
+                           air + "range = { from = 3, to = 5 }\n"),
+                 "sweep.samples: 1e+09 cases; at most 1e+06 with latin-hypercube");
+  expect_refused(deck_with("", air + "range = { from = 3, to = 5, count = 1000001 }\n"),
+                 "axis[0].range.count: 1000001 values; at most 1000000 an axis");
+  // 1001 x 1000 = 1.001e6 factorial cases, one past the cases engine's limit.
+  expect_refused(deck_with("", air + "range = { from = 3, to = 5, count = 1001 }\n" +
+                                   "[[axis]]\nkey = \"volumetrics.pba\"\n"
+                                   "range = { from = 0.5, to = 1.5, count = 1000 }\n"),
+                 "1.001e+06 cases; at most 1e+06 with factorial and the cases engine");
+}
