@@ -131,6 +131,9 @@ TEST(RutCli, OutOfDomainParametersAreExit2NamingTheKey) {
       {"modulus_number = 2.2e5", "modulus_number = 1e300",
        "elastic.modulus_number: 1e+300 gives the modulus (10.13) at zero stress"},
       {"cohesion = \"1000 kPa\"", "cohesion = \"1e-300 Pa\"", "elastic.modulus_number"},
+      // Near the bound: E(0) = M pa (9 (c cot(phi) / pa)^2)^lambda = 5e7 x 101325 x
+      // (9 x 18.06^2)^-0.154 = 1.48e12 Pa (c cot(phi) = 1830 kPa), above 1000 GPa.
+      {"modulus_number = 2.2e5", "modulus_number = 5e7", "E = 1.48e+12 Pa"},
   };
   for (const auto& c : cases) {
     const std::string stem = (dir / "out").string();
