@@ -105,10 +105,10 @@ FillResult fill_with_spheres(const VoxelGrid& g, const FillOptions& options) {
     if (!views) return 0.0;
     const int ijk[3] = {static_cast<int>(n % g.nx), static_cast<int>((n / g.nx) % g.ny),
                         static_cast<int>(n / (static_cast<std::size_t>(g.nx) * g.ny))};
-    long cells = 0;
+    long disc_cells = 0;
     for (Projection& p : projections)
-      cells += visit_disc(p, ijk[p.a], ijk[p.b], radius_of(n), mark);
-    return per_cell * static_cast<double>(cells);
+      disc_cells += visit_disc(p, ijk[p.a], ijk[p.b], radius_of(n), mark);
+    return per_cell * static_cast<double>(disc_cells);
   };
 
   // Initial gains are exact: an inscribed ball holds only solid voxels, all uncovered at first,

@@ -24,7 +24,9 @@ void expect_same_table(const std::string& a, const std::string& b) {
   ASSERT_EQ(x.size(), y.size());
   for (std::size_t i = 0; i < x.size(); ++i)
     for (const auto& [column, cell] : x[i])
-      if (column != "run_time_s") EXPECT_EQ(y[i].at(column), cell) << "case " << i << " " << column;
+      if (column != "run_time_s") {
+        EXPECT_EQ(y[i].at(column), cell) << "case " << i << " " << column;
+      }
 }
 RunResult mpirun(int ranks, const std::string& args) {
   // Loopback only; root in containers needs Open MPI's explicit consent.
