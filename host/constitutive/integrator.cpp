@@ -1,5 +1,8 @@
 #include "host/constitutive/integrator.hpp"
 
+#include "math/error.hpp"
+
+#include <fmt/format.h>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <cmath>
@@ -220,8 +223,11 @@ StepStatus advance_local(const Context& c, const LocalState<T>& n, const Vec3T<T
 template <class T> Vec3T<T> nominal(const DamageParameters& d, const LocalState<T>& s) {
   const std::array<T, 2> w = damage<T>(d, s.k); // eq. (10.50)
   // Strain equivalence: the nominal stress carries (1 - w_i) of the effective one (10.29).
-  return {(1.0 - w[0]) * s.effective(0), (1.0 - w[1]) * s.effective(1),
-          (1.0 - w[1]) * s.effective(2)};
+  const int axis1 = w1_axis_index(d.w1_axis);
+  Vec3T<T> nominal_stress;
+  for (int i = 0; i < 3; ++i)
+    nominal_stress(i) = (1.0 - w[i == axis1 ? 0 : 1]) * s.effective(i);
+  return nominal_stress;
 }
 
 } // namespace
@@ -230,6 +236,17 @@ Model::Model(const ModelParameters& parameters, IntegrationOptions options)
     : m_p(parameters), m_options(options) {
   validate(m_p);
   m_k = model_constants(m_p);
+  // No asphalt mixture is stiffer than its aggregate (~100 GPa); a modulus number, cohesion or
+  // lambda giving E(0) of (10.13) above 1000 GPa leaves no increment that converges.
+  const double e0 = lade_nelson_modulus<double>(m_p, m_k, Eigen::Vector3d::Zero());
+  if (!(e0 <= 1e12))
+    throw InputError(
+        "elastic.modulus_number",
+        fmt::format("{:g} gives the modulus (10.13) at zero stress E = {:.3g} Pa (with "
+                    "lambda {:g}, cohesion {:g} Pa, friction angle {:g} rad), above "
+                    "1000 GPa",
+                    m_p.elastic.modulus_number, e0, m_p.elastic.lambda, m_p.surface.cohesion_pa,
+                    m_p.surface.friction_rad));
 }
 
 StepResult Model::advance(const MaterialState& from, const Eigen::Vector3d& strain, double dt,

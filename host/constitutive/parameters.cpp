@@ -16,12 +16,24 @@ void require(bool ok, const std::string& key, double value, const char* domain) 
 
 } // namespace
 
+DamageAxis damage_axis_from_name(const std::string& name) {
+  for (DamageAxis a : {DamageAxis::loading, DamageAxis::tensile})
+    if (name == damage_axis_name(a)) return a;
+  throw InputError("damage.w1_axis", fmt::format("unknown axis '{}' (loading, tensile)", name));
+}
+
+const char* damage_axis_name(DamageAxis a) {
+  return a == DamageAxis::tensile ? "tensile" : "loading";
+}
+
 void validate(const ModelParameters& p) {
   const double pi = std::acos(-1.0);
   const ElasticParameters& e = p.elastic;
   require(e.modulus_number > 0, "elastic.modulus_number", e.modulus_number, "> 0");
   require(e.poisson > -1 && e.poisson < 0.5, "elastic.poisson", e.poisson, "in (-1, 0.5)");
-  require(std::isfinite(e.lambda), "elastic.lambda", e.lambda, "finite");
+  // E grows as |sigma|^(2 lambda) at large stress: from lambda = 0.5 on, the secant law
+  // sigma = E(sigma) eps (10.42) no longer gives one stress for each strain.
+  require(e.lambda < 0.5, "elastic.lambda", e.lambda, "< 0.5");
   require(e.atmospheric_pa > 0, "elastic.atmospheric_pressure", e.atmospheric_pa, "> 0");
   require(p.surface.cohesion_pa > 0, "surface.cohesion", p.surface.cohesion_pa, "> 0");
   require(p.surface.friction_rad >= 0 && p.surface.friction_rad < pi / 2, "surface.friction_angle",
