@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <unordered_map>
@@ -29,6 +30,18 @@ std::optional<ClumpSource> read_clump_source(const io::DeckTable& root,
     throw t->error("material", "no [[material]] named '" + material + "'");
   s.material = static_cast<int>(m - model.materials.begin());
   s.each_group = t->boolean_or("each_group", false);
+  if (t->has("study_seeds")) {
+    if (!s.each_group) throw t->error("study_seeds", "repeats an each_group study: set each_group");
+    const std::vector<double> seeds = t->numbers("study_seeds");
+    if (seeds.empty()) throw t->error("study_seeds", "lists no seeds");
+    for (const double v : seeds) {
+      if (!(v >= 0.0 && v < 9.0e15 && v == std::floor(v)))
+        throw t->error("study_seeds", fmt::format("seeds are whole numbers >= 0, got {:g}", v));
+      if (std::find(s.study_seeds.begin(), s.study_seeds.end(), v) != s.study_seeds.end())
+        throw t->error("study_seeds", fmt::format("seed {:g} is listed twice", v));
+      s.study_seeds.push_back(static_cast<std::uint64_t>(v));
+    }
+  }
   s.population = shape::read_population_spec(*t);
   s.templates = load_clump_shapes(s.library, model);
   return s;
@@ -67,14 +80,6 @@ void add_clump_population(const ClumpSource& source, ParticleSet& particles) {
     particles.clumps.push_back(b);
   }
 }
-
-namespace {
-
-bool is_pebble(const ParticleSet& p, std::size_t i) {
-  return !p.clump.empty() && p.clump[i] >= 0;
-}
-
-} // namespace
 
 double solid_volume(const Model& model, const ParticleSet& p) {
   double v = 0.0;

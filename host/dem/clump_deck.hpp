@@ -4,7 +4,8 @@
 // population as host/shape/population.hpp reads it (seed, box = placement region from the
 // origin, [[clumps.size]] size + count, [clumps.angularity] proportions per AI group).
 // `each_group = true` runs the deck once per AI group of the library instead (the same
-// gradation, every clump from that group), for the angularity packing study.
+// gradation, every clump from that group), for the angularity packing study; `study_seeds =
+// [11, 12, 13]` repeats each group's packing with each placement seed (default: `seed` alone).
 #include "host/dem/model.hpp"
 #include "host/dem/particle_set.hpp"
 #include "host/dem/simulation.hpp"
@@ -23,6 +24,7 @@ struct ClumpSource {
   shape::PopulationSpec population;
   int material = 0;
   bool each_group = false;
+  std::vector<std::uint64_t> study_seeds; // each_group only; empty: the population's seed
 };
 
 // Reads [clumps] if present and puts one ClumpShape per library template into model (shape index

@@ -1,5 +1,6 @@
 #include "host/dem/measurement.hpp"
 
+#include "host/dem/pebble_union.hpp"
 #include "host/dem/sphere_geometry.hpp"
 #include "host/dem/uniform_stream.hpp"
 #include "math/error.hpp"
@@ -46,14 +47,24 @@ PorosityMeasurement measure_porosity(const ParticleSet& particles, const Measure
   check_measurement_radius(s.radius, "sphere");
   PorosityMeasurement m;
   m.sphere = s;
+  std::vector<std::vector<Pebble>> clumps(particles.clumps.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const double r = particles.radius[i];
     const double d = math::norm(particles.position[i] - s.centre);
     const double v = lens_volume(s.radius, r, d);
     if (v <= 0.0) continue;
-    m.solid_volume += v;
     ++m.balls_touching;
     if (d + r <= s.radius) ++m.balls_inside;
+    if (is_pebble(particles, i))
+      clumps.at(static_cast<std::size_t>(particles.clump[i])).push_back({particles.position[i], r});
+    else
+      m.solid_volume += v;
+  }
+  // A clump's pebbles overlap each other by design: their union, not the sum of their lenses.
+  for (const std::vector<Pebble>& pebbles : clumps) {
+    if (pebbles.empty()) continue;
+    ++m.clumps_touching;
+    m.solid_volume += pebble_union_in_sphere(pebbles, s.centre, s.radius);
   }
   m.porosity = 1.0 - m.solid_volume / sphere_volume(s.radius);
   return m;
@@ -128,21 +139,32 @@ ContactStatistics contact_statistics(const ParticleSet& particles,
 }
 
 math::Mat3 stress_in_sphere(const ParticleSet& particles,
-                            const std::vector<ContactRecord>& contacts,
-                            const MeasurementSphere& s) {
+                            const std::vector<ContactRecord>& contacts, const MeasurementSphere& s,
+                            const std::vector<double>& clump_volumes) {
+  if (clump_volumes.size() != particles.clumps.size())
+    throw InputError("clump_volumes", fmt::format("{} volumes for {} clumps", clump_volumes.size(),
+                                                  particles.clumps.size()));
   const double porosity = measure_porosity(particles, s).porosity;
   const auto index = index_by_id(particles);
+  // The body centre of ball i: its own, or its clump's centre of mass.
+  const auto centre_of = [&](std::size_t i) -> const math::Vec3& {
+    return is_pebble(particles, i) ? particles.clumps[particles.clump[i]].position
+                                   : particles.position[i];
+  };
   std::vector<char> inside(particles.size(), 0);
   double ball_volume = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i)
-    if (math::norm(particles.position[i] - s.centre) <= s.radius) {
+    if (math::norm(centre_of(i) - s.centre) <= s.radius) {
       inside[i] = 1;
-      ball_volume += sphere_volume(particles.radius[i]);
+      if (!is_pebble(particles, i)) ball_volume += sphere_volume(particles.radius[i]);
     }
+  for (std::size_t k = 0; k < particles.clumps.size(); ++k)
+    if (math::norm(particles.clumps[k].position - s.centre) <= s.radius)
+      ball_volume += clump_volumes[k];
   math::Mat3 sum;
   const auto add = [&](std::size_t b, const math::Vec3& point, const math::Vec3& force) {
     if (!inside[b]) return;
-    const math::Vec3 arm = point - particles.position[b];
+    const math::Vec3 arm = point - centre_of(b);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         sum.a[i][j] += arm[i] * force[j];

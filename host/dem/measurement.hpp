@@ -23,6 +23,7 @@ struct PorosityMeasurement {
   double porosity = 0.0;     // eq. (5.18): 1 - V_s / V
   long balls_touching = 0;   // balls with any volume inside
   long balls_inside = 0;     // balls wholly inside
+  long clumps_touching = 0;  // clumps with a pebble touching the sphere
 };
 
 // A measurement sphere's radius must be finite and positive, with a volume that is a normal
@@ -32,6 +33,9 @@ void check_measurement_radius(double radius, const std::string& field);
 constexpr long max_measurement_spheres = 100'000;
 
 // Ball-ball overlaps (a few 1e-4 of a radius in a settled bed) are counted twice, as PFC does.
+// A clump's pebbles count by their union inside the sphere (pebble_union_in_sphere), so the
+// overlaps within one clump are counted once; contact overlaps between clumps are counted twice
+// as between balls.
 PorosityMeasurement measure_porosity(const ParticleSet& particles, const MeasurementSphere& s);
 
 // `count` spheres of `radius` with centres uniform in the box [min + radius, max - radius], as
@@ -67,8 +71,11 @@ ContactStatistics contact_statistics(const ParticleSet& particles,
 // Average stress in a measurement sphere (PFC measurement logic, tension positive):
 // sigma_ij = (1 - n) / sum V_b * sum_b sum_c (x_c - x_b)_i F_j, over balls b whose centres lie in
 // the sphere, their contacts c (walls included) with F the force on b, and n the porosity of the
-// sphere. Pa.
+// sphere. Pa. A clump is one body b: its centre of mass for x_b and for being in the sphere,
+// its union volume from `clump_volumes` (m3, one per ParticleSet::clumps entry; InputError when
+// the sizes differ) for V_b.
 math::Mat3 stress_in_sphere(const ParticleSet& particles,
-                            const std::vector<ContactRecord>& contacts, const MeasurementSphere& s);
+                            const std::vector<ContactRecord>& contacts, const MeasurementSphere& s,
+                            const std::vector<double>& clump_volumes = {});
 
 } // namespace mixdem::dem

@@ -335,6 +335,12 @@ void read_measure(const io::DeckTable& root, PackDeck& d) {
     d.measure.random_radius = m->quantity("random_radius", Dim::Length);
     check_measurement_radius(d.measure.random_radius, m->full_path("random_radius"));
   }
+  if (m->has("wall_margin")) {
+    d.measure.random_margin = m->quantity("wall_margin", Dim::Length);
+    if (!(d.measure.random_margin >= 0.0) || !std::isfinite(d.measure.random_margin))
+      throw m->error("wall_margin", fmt::format("must be finite and not negative, got {:g} mm",
+                                                d.measure.random_margin * 1e3));
+  }
   const std::int64_t seed = m->integer_or("seed", 1);
   if (seed < 0) throw m->error("seed", fmt::format("must not be negative, got {}", seed));
   d.measure.random_seed = static_cast<std::uint64_t>(seed);
@@ -342,10 +348,6 @@ void read_measure(const io::DeckTable& root, PackDeck& d) {
   for (const double size : d.measure.hide_below)
     if (!(size > 0.0))
       throw m->error("ball_hiding", fmt::format("sizes must be positive, got {:g} mm", size * 1e3));
-  if (d.clumps && (!d.measure.spheres.empty() || d.measure.random_count > 0))
-    throw m->error(d.measure.spheres.empty() ? "random_count" : "sphere",
-                   "measurement spheres would count overlapping pebbles twice; with [clumps] "
-                   "use the bulk porosity (union volumes)");
 }
 
 void read_output(const io::DeckTable& root, PackDeck& d) {

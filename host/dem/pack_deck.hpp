@@ -33,6 +33,9 @@ struct MeasureSpec {
   int random_count = 0;
   double random_radius = 0.0;
   std::uint64_t random_seed = 1;
+  // Random spheres keep this far from the side walls, the floor and the bed's top (interior
+  // spheres, clear of the wall layer), m.
+  double random_margin = 0.0;
   std::vector<double> hide_below; // ball-hiding radii: statistics of balls >= each (seed 5.3.6)
 };
 

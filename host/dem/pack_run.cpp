@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -85,33 +86,42 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
 
   std::vector<MeasurementSphere> spheres = deck.measure.spheres;
   if (deck.measure.random_count > 0) {
-    // Random points in the bed (Table 5-10): the sphere inside the walls and below the top.
-    if (height >= 2.0 * deck.measure.random_radius) {
-      const math::Vec3 top{deck.box.size.x, deck.box.size.y, height};
+    // Random points in the bed (Table 5-10): the sphere inside the walls and below the top, and
+    // `wall_margin` clear of walls, floor and top.
+    const double g = deck.measure.random_margin;
+    const math::Vec3 lo{g, g, g}, hi{deck.box.size.x - g, deck.box.size.y - g, height - g};
+    const double room = std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    if (room >= 2.0 * deck.measure.random_radius) {
       for (const auto& s :
-           random_measurement_spheres(deck.measure.random_count, deck.measure.random_radius,
-                                      {0, 0, 0}, top, deck.measure.random_seed))
+           random_measurement_spheres(deck.measure.random_count, deck.measure.random_radius, lo, hi,
+                                      deck.measure.random_seed))
         spheres.push_back(s);
     } else {
       j["measure_warning"] = fmt::format("random spheres of radius {:g} m do not fit in the "
-                                         "{:g} m bed; none measured",
-                                         deck.measure.random_radius, height);
+                                         "{:g} m bed {:g} m clear of its walls; none measured",
+                                         deck.measure.random_radius, height, g);
     }
   }
   j["porosity"] = nlohmann::json::array();
   j["measurement_spheres"] = nlohmann::json::array();
+  std::vector<double> clump_volumes;
+  for (const ClumpBody& c : p.clumps)
+    clump_volumes.push_back(deck.model.clump_shapes.at(c.shape).volume * c.scale * c.scale *
+                            c.scale);
   double sum = 0.0;
   for (const MeasurementSphere& s : spheres) {
     const PorosityMeasurement m = measure_porosity(p, s);
     sum += m.porosity;
     j["porosity"].push_back(m.porosity);
-    j["measurement_spheres"].push_back({{"centre", vec_json(s.centre)},
-                                        {"radius", s.radius},
-                                        {"porosity", m.porosity},
-                                        {"solid_volume_m3", m.solid_volume},
-                                        {"balls_touching", m.balls_touching},
-                                        {"balls_inside", m.balls_inside},
-                                        {"stress_pa", mat_json(stress_in_sphere(p, contacts, s))}});
+    j["measurement_spheres"].push_back(
+        {{"centre", vec_json(s.centre)},
+         {"radius", s.radius},
+         {"porosity", m.porosity},
+         {"solid_volume_m3", m.solid_volume},
+         {"balls_touching", m.balls_touching},
+         {"balls_inside", m.balls_inside},
+         {"clumps_touching", m.clumps_touching},
+         {"stress_pa", mat_json(stress_in_sphere(p, contacts, s, clump_volumes))}});
   }
   if (!spheres.empty()) j["mean_porosity"] = sum / static_cast<double>(spheres.size());
 
@@ -119,6 +129,12 @@ nlohmann::json measure_bed(const PackDeck& deck, const ParticleSet& p,
   j["coordination_number"] = all.coordination_number;
   if (!p.clumps.empty()) {
     j["clumps"] = p.clumps.size();
+    if (deck.clumps) { // mean AI of the clumps' own projections, the angularity axis of studies
+      double ai = 0.0;
+      for (const ClumpBody& c : p.clumps)
+        ai += deck.clumps->templates.at(c.shape).clump.angularity_index;
+      j["clump_angularity_index"] = ai / static_cast<double>(p.clumps.size());
+    }
     j["body_coordination_number"] = body_coordination_number(p, contacts);
     // The loose top layer inflates the bulk figure; the lower three quarters of the bed are the
     // packing itself.

@@ -59,4 +59,9 @@ struct ParticleSet {
   }
 };
 
+// Whether ball i is a clump's pebble (not a free ball).
+inline bool is_pebble(const ParticleSet& p, std::size_t i) {
+  return !p.clump.empty() && p.clump[i] >= 0;
+}
+
 } // namespace mixdem::dem

@@ -56,7 +56,8 @@ struct Population {
 std::array<double, ai_groups.size()> read_group_proportions(const io::DeckTable& table);
 
 // The [population] table of a deck: seed, box = [x, y, z] lengths from the origin,
-// [[population.size]] with size and count, [population.angularity].
+// [[population.size]] with size and count, [population.angularity] or group = "450-525" (every
+// clump from one AI group).
 PopulationSpec read_population_spec(const io::DeckTable& population);
 
 Population generate_population(const PopulationSpec& spec,

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <numeric>
+#include <utility>
 
 namespace mixdem::sweep {
 
@@ -36,6 +37,17 @@ double base_passing(const SweepDeck& deck, const Axis& a) {
   return n->value_or(0.0);
 }
 
+// Measured points in order of x.
+io::PlotSeries sorted_points(const std::string& label, std::vector<std::pair<double, double>> xy) {
+  std::sort(xy.begin(), xy.end());
+  io::PlotSeries s{label, {}, {}, true};
+  for (const auto& [x, y] : xy) {
+    s.x.push_back(x);
+    s.y.push_back(y);
+  }
+  return s;
+}
+
 std::string axis_label(const Axis& a) {
   if (a.gradation) return "passing " + a.name.substr(a.name.find('_') + 1) + " mm (%)";
   return a.name;
@@ -56,12 +68,7 @@ std::vector<fs::path> plot_case_responses(const SweepDeck& deck,
         if (r.status == CaseStatus::ok && m < r.metrics.size() && r.metrics[m])
           xy.emplace_back(r.axes[k].number, *r.metrics[m]);
       if (xy.empty()) continue;
-      std::sort(xy.begin(), xy.end());
-      io::PlotSeries s{deck.metrics[m].name, {}, {}, true};
-      for (const auto& [x, y] : xy) {
-        s.x.push_back(x);
-        s.y.push_back(y);
-      }
+      const io::PlotSeries s = sorted_points(deck.metrics[m].name, std::move(xy));
       io::LinePlot plot{deck.metrics[m].name + " against " + a.name,
                         axis_label(a),
                         deck.metrics[m].name,
@@ -71,6 +78,30 @@ std::vector<fs::path> plot_case_responses(const SweepDeck& deck,
       stems.push_back(dir / file_part(deck.metrics[m].name + "_vs_" + a.name));
       io::write_line_plot(plot, stems.back());
     }
+  }
+  // The AI group is a choice axis (clumps.group), so the bed's clump AI, when the sweep reports
+  // it, is the abscissa: each other figure against it (seed 9.3's angularity trends).
+  const auto ai = std::find_if(deck.metrics.begin(), deck.metrics.end(),
+                               [](const Metric& m) { return m.name == angularity_metric; });
+  if (ai == deck.metrics.end()) return stems;
+  const std::size_t x = static_cast<std::size_t>(ai - deck.metrics.begin());
+  for (std::size_t m = 0; m < deck.metrics.size(); ++m) {
+    if (m == x) continue;
+    std::vector<std::pair<double, double>> xy;
+    for (const CaseRecord& r : records)
+      if (r.status == CaseStatus::ok && r.metrics.size() == deck.metrics.size() && r.metrics[x] &&
+          r.metrics[m])
+        xy.emplace_back(*r.metrics[x], *r.metrics[m]);
+    if (xy.empty()) continue;
+    const io::PlotSeries s = sorted_points(deck.metrics[m].name, std::move(xy));
+    stems.push_back(dir / file_part(deck.metrics[m].name + "_vs_" + angularity_metric));
+    io::write_line_plot({deck.metrics[m].name + " against clump angularity",
+                         "clump angularity index (mean of the bed's clumps)",
+                         deck.metrics[m].name,
+                         false,
+                         false,
+                         {s}},
+                        stems.back());
   }
   return stems;
 }

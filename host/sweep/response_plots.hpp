@@ -11,6 +11,10 @@
 
 namespace mixdem::sweep {
 
+// A case metric of this name (a pack of clumps reports "/clump_angularity_index") is also an
+// abscissa: every other metric is plotted against it, as AI groups are a choice axis.
+inline constexpr const char* angularity_metric = "clump_angularity_index";
+
 // Both return the stems written; io errors (no gnuplot) propagate.
 std::vector<std::filesystem::path> plot_case_responses(const SweepDeck& deck,
                                                        const std::vector<CaseRecord>& records,

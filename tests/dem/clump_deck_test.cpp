@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include <unistd.h>
@@ -34,7 +36,7 @@ std::string deck_with(const std::string& from, const std::string& to) {
 } // namespace
 
 // The study deck: the library's 15 templates become engine shapes with their union volumes; the
-// gradation is 30 + 70 clumps.
+// gradation is 200 clumps of 9.5 mm, three seeds per group.
 TEST(ClumpDeck, AngularityDeckLoadsTheLibrary) {
   const PackDeck d = load_pack_deck(kDeck);
   ASSERT_TRUE(d.clumps);
@@ -45,9 +47,13 @@ TEST(ClumpDeck, AngularityDeckLoadsTheLibrary) {
     EXPECT_LE(s.pebble_radius.size(), 16u);
     EXPECT_GT(s.volume, 0.0);
   }
-  ASSERT_EQ(d.clumps->population.sizes.size(), 2u);
-  EXPECT_EQ(d.clumps->population.sizes[0].count + d.clumps->population.sizes[1].count, 100);
-  EXPECT_TRUE(d.particles.fractions.empty());
+  ASSERT_EQ(d.clumps->population.sizes.size(), 1u);
+  EXPECT_EQ(d.clumps->population.sizes[0].count, 200);
+  EXPECT_EQ(d.clumps->study_seeds, (std::vector<std::uint64_t>{11, 12, 13}));
+  // Box at least 8 particle sizes wide (issue #27's study).
+  EXPECT_GE(d.box.size.x, 8 * d.clumps->population.sizes[0].size - 1e-12);
+  EXPECT_EQ(d.measure.random_count, 5);
+  EXPECT_DOUBLE_EQ(d.measure.random_margin, 0.005);
 }
 
 TEST(ClumpDeck, BadInputNamesTheKey) {
@@ -56,11 +62,24 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
                               kDeck);
             }).find("clumps.material"),
             std::string::npos);
+  for (const auto& [from, to, key] :
+       {std::tuple<std::string, std::string, std::string>{"each_group = true", "",
+                                                          "clumps.study_seeds"},
+        {"[11, 12, 13]", "[]", "clumps.study_seeds"},
+        {"[11, 12, 13]", "[3, 3]", "clumps.study_seeds"},
+        {"[11, 12, 13]", "[1.5]", "clumps.study_seeds"},
+        {"each_group = true", "each_group = true\ngroup = \"450-525\"", "clumps.angularity"},
+
+        {"wall_margin = \"5 mm\"", "wall_margin = \"-1 mm\"", "measure.wall_margin"}})
+    EXPECT_NE(input_error_message([&] { parse_pack_deck(deck_with(from, to), kDeck); }).find(key),
+              std::string::npos)
+        << to;
+  std::string one_group = deck_with("seed = 11\n", "seed = 11\ngroup = \"700+\"\n");
+  one_group.erase(one_group.find("[clumps.angularity]"),
+                  one_group.find("[run]") - one_group.find("[clumps.angularity]"));
   EXPECT_NE(input_error_message([&] {
-              parse_pack_deck(deck_with("[output]", "[measure]\nrandom_count = 2\nrandom_radius = "
-                                                    "\"5 mm\"\n[output]"),
-                              kDeck);
-            }).find("measure.random_count"),
+              parse_pack_deck(one_group, kDeck);
+            }).find("clumps.group: unknown AI group '700+'"),
             std::string::npos);
   EXPECT_NE(input_error_message([&] {
               parse_pack_deck(deck_with("\"375-450\" = 1.0", "\"375-450\" = 0.7"), kDeck);
@@ -76,9 +95,11 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
 // outputs; snapshots hold the clump poses beside the pebbles, and the weight is the clumps' union
 // mass (not the pebbles' sum, which counts overlaps twice).
 TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
-  std::string text = deck_with("count = 30", "count = 2");
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"count = 70", "count = 4"},
-                                 {"max_cycles = 50000", "max_cycles = 200"}}) {
+  std::string text = deck_with("count = 200", "count = 6");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"max_cycles = 400000", "max_cycles = 200"},
+        {"study_seeds = [11, 12, 13]", "study_seeds = [11, 12]"},
+        {"random_count = 5", "random_count = 2"}}) {
     ASSERT_NE(text.find(from), std::string::npos) << from;
     text.replace(text.find(from), from.size(), to);
   }
@@ -90,11 +111,29 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
   o.progress = false;
   const PackDeck deck = parse_pack_deck(text, kDeck);
   const PackResult r = run_pack(deck, o);
-  ASSERT_EQ(r.results["groups"].size(), 5u);
+  ASSERT_EQ(r.results["groups"].size(), 10u); // 5 groups x 2 seeds
   EXPECT_NE(r.report.find("AI group"), std::string::npos);
   EXPECT_NE(r.report.find(">675"), std::string::npos);
+  ASSERT_EQ(r.results["summary"].size(), 5u);
+  double last_ai = 0.0;
+  for (const auto& g : r.results["summary"]) {
+    EXPECT_EQ(g["runs"].get<int>(), 2);
+    EXPECT_GT(g["clump_angularity_index"].get<double>(), last_ai); // the library keeps the order
+    last_ai = g["clump_angularity_index"].get<double>();
+    const auto& n = g["sphere_porosity"];
+    EXPECT_LE(n["min"].get<double>(), n["mean"].get<double>());
+    EXPECT_GE(n["max"].get<double>(), n["mean"].get<double>());
+    // Two seeds: the sample deviation is |a - b| / sqrt(2).
+    EXPECT_NEAR(n["std"].get<double>(),
+                (n["max"].get<double>() - n["min"].get<double>()) / std::sqrt(2.0), 1e-12);
+  }
+  EXPECT_TRUE(fs::exists(dir / "porosity_vs_ai.svg"));
+  EXPECT_NE(r.results["groups"][0]["seed"], r.results["groups"][1]["seed"]);
   for (const auto& g : r.results["groups"]) {
     EXPECT_EQ(g["clumps"].get<long>(), 6);
+    EXPECT_EQ(g["measurement_spheres"].get<long>(), 2);
+    EXPECT_GT(g["sphere_porosity"].get<double>(), 0.0);
+    EXPECT_LE(g["sphere_porosity"].get<double>(), 1.0);
     EXPECT_GE(g["pebbles"].get<long>(), 66);
     EXPECT_EQ(g["cycles"].get<long>(), 200);
     EXPECT_GT(g["core_porosity"].get<double>(), 0.0);
@@ -119,6 +158,10 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
   EXPECT_NEAR(j["weight_n"].get<double>() / (mass * 9.81), 1.0, 1e-12);
   // The census counts free balls only: a bed of clumps has none, not a count of zero.
   EXPECT_FALSE(j.contains("unbalanced_census"));
+  // A second start finds every run finished and only gathers them again.
+  const PackResult again = run_pack(deck, o);
+  EXPECT_NE(again.report.find("not run again"), std::string::npos);
+  EXPECT_EQ(again.results["groups"], r.results["groups"]);
   fs::remove_all(dir);
 }
 
