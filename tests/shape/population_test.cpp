@@ -154,14 +154,14 @@ TEST(Population, TooFullBoxIsAnInputError) {
 // `group = "..."` puts every clump in one AI group (what a sweep's choice axis sets); with an
 // angularity table as well, or naming no group, it is refused naming the key.
 TEST(Population, OneGroupByName) {
-  std::string one = deck_text;
-  one.replace(one.find("[population.angularity]"), std::string::npos, "group = \"600-675\"\n");
+  std::string both = deck_text;
+  both.insert(both.find("seed = 11\n"), "group = \"600-675\"\n");
+  std::string one = both;
+  one.erase(one.find("[population.angularity]"));
   const PopulationSpec s = spec_from(one);
   EXPECT_EQ(s.group_proportions, (std::array<double, 5>{0, 0, 0, 1, 0}));
   for (const ClumpInstance& c : generate_population(s, library()).clumps)
     EXPECT_EQ(library()[c.template_index].group, 3);
-  std::string both = deck_text;
-  both.replace(both.find("[population.angularity]"), 0, "group = \"600-675\"\n");
   EXPECT_NE(error_of([&] { spec_from(both); }).find("population.angularity: give either"),
             std::string::npos);
   std::string unknown = one;
