@@ -10,7 +10,7 @@
 #if defined(MIXDEM_WITH_DEM)
 using namespace mixdem::test;
 
-TEST(AngularitySweep, EachGroupPacksItsOwnClumpsAndPlotsAgainstAi) {
+TEST(AngularitySweep, EachGroupPacksItsOwnClumpsAndPlotsAgainstAiSlow) {
   TempDir dir("sweep_angularity");
   const std::string deck = dir.write("sweep.toml", example_sweep("angularity_small.toml"));
   const RunResult r = run_mixdem("sweep '" + deck + "' --output '" + dir.file("out") +
