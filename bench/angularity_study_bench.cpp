@@ -37,7 +37,7 @@ void BM_AngularityStudyRun(benchmark::State& state) {
   s << f.rdbuf();
   std::string text = replaced(s.str(), "each_group = true", "");
   text = replaced(text, "study_seeds = [11, 12, 13]", "");
-  text = replaced(text, "max_cycles = 400000", "max_cycles = 4000");
+  text = replaced(text, "max_cycles = 60000", "max_cycles = 4000");
   const PackDeck deck = parse_pack_deck(text, kDeck);
   const auto dir = std::filesystem::temp_directory_path() /
                    ("mixdem_angularity_bench_" + std::to_string(getpid()));

@@ -97,7 +97,7 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
 TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
   std::string text = deck_with("count = 200", "count = 6");
   for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"max_cycles = 400000", "max_cycles = 200"},
+       {std::pair<std::string, std::string>{"max_cycles = 60000", "max_cycles = 200"},
         {"study_seeds = [11, 12, 13]", "study_seeds = [11, 12]"},
         {"random_count = 5", "random_count = 2"}}) {
     ASSERT_NE(text.find(from), std::string::npos) << from;
