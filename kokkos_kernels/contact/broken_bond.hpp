@@ -46,4 +46,18 @@ MIXDEM_HOST_DEVICE ContactForce broken_point_bond(State& st, const ContactKinema
   return out;
 }
 
+// - one intact at the start of the step (it may break in it) keeps its new forces fn, fs in the
+//   state and acts through them, with the stiffness of its two springs for the step's bounds.
+template <class State, class Pair>
+MIXDEM_HOST_DEVICE ContactForce point_bond_step(State& st, const ContactKinematics& k,
+                                                const Pair& p, double fn, const math::Vec3& fs) {
+  st.normal_force = fn;
+  st.shear_force = fs;
+  ContactForce out;
+  out.normal = fn;
+  out.force = fn * k.normal + fs;
+  out.stiffness = p.normal_stiffness + p.shear_stiffness;
+  return out;
+}
+
 } // namespace mixdem::dem

@@ -69,13 +69,7 @@ struct ContactBondLaw {
       const double limit = p.friction * fn;
       fs *= fs2 > limit * limit ? limit / std::sqrt(fs2) : 1.0;
     }
-    st.normal_force = fn;
-    st.shear_force = fs;
-    ContactForce out;
-    out.normal = fn;
-    out.force = fn * k.normal + fs;
-    out.stiffness = p.normal_stiffness + p.shear_stiffness;
-    return out;
+    return point_bond_step(st, k, p, fn, fs);
   }
 };
 

@@ -107,13 +107,7 @@ struct DisplacementSofteningLaw {
     }
     st.plastic_displacement = up;
     st.broken = up >= u_pmax ? 1.0 : 0.0;
-    st.normal_force = fn;
-    st.shear_force = fs;
-    ContactForce out;
-    out.normal = fn;
-    out.force = fn * k.normal + fs;
-    out.stiffness = p.normal_stiffness + p.shear_stiffness;
-    return out;
+    return point_bond_step(st, k, p, fn, fs);
   }
 };
 
