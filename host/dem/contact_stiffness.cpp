@@ -95,6 +95,9 @@ double ball_critical_time_step(const Model& model, int material, double r,
     // their stiffness; the laws with parameters of their own: their own bound.
     const ContactLaw law = p ? p->law : model.law;
     const bool own = law != ContactLaw::Linear && law != ContactLaw::HertzMindlin;
+    // Without a pair law no ball or wall of `other` meets this ball: Simulation checked that
+    // every pair that forms has its parameters (require_pair_law_parameters).
+    if (own && !p) continue;
     dt = std::min(
         dt, own ? own_parameters_step(p->parameters, m, r)
                 : ball_critical_time_step(law, m, r, stiffest_wall_modulus, stiffest_wall_poisson));

@@ -87,13 +87,17 @@ public:
         typename Pass::WallTable("mixdem::ForcePass::wall_pairs", nw > 0 ? nw : 1, nm);
     auto bb = Kokkos::create_mirror_view(m_pass.ball_pairs);
     auto bw = Kokkos::create_mirror_view(m_pass.wall_pairs);
-    // Pairs no ball can form keep default parameters: a single-law pass may not know their law.
+    // Pairs no ball can form (wall-wall, a material no ball has) keep default parameters: a
+    // single-law pass may not know their law, a law with parameters of its own has none there.
+    const auto is_ball = [&](int m) {
+      return std::binary_search(ball_materials.begin(), ball_materials.end(), m);
+    };
     const auto formed = [&](int a, int b, bool mixed) {
-      return model.law_between(a, b) == law || mixed;
+      return is_ball(b) && (model.law_between(a, b) == law || mixed);
     };
     for (int a = 0; a < nm; ++a)
       for (int b = 0; b < nm; ++b)
-        if (formed(a, b, std::is_same_v<Law, AnyLaw>))
+        if (is_ball(a) && formed(a, b, std::is_same_v<Law, AnyLaw>))
           bb(a, b) = pair_parameters<Law>(model, a, b, false);
     for (int w = 0; w < nw; ++w)
       for (int b = 0; b < nm; ++b)

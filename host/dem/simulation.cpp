@@ -5,6 +5,7 @@
 #include "host/dem/energy_audit.hpp"
 #include "host/dem/engine.hpp"
 #include "host/dem/kokkos_session.hpp"
+#include "host/dem/pair_law_coverage.hpp"
 #include "kokkos_kernels/clump/clump_pass.hpp"
 #include "math/error.hpp"
 
@@ -257,6 +258,15 @@ Simulation::Simulation(const Model& model, const ParticleSet& input)
                                      particles.id[i], x.x, x.y, x.z));
   }
 
+  for (int m : particles.material)
+    e.ball_materials.push_back(m);
+  for (const ClumpBody& c : particles.clumps)
+    e.ball_materials.push_back(c.material);
+  std::sort(e.ball_materials.begin(), e.ball_materials.end());
+  e.ball_materials.erase(std::unique(e.ball_materials.begin(), e.ball_materials.end()),
+                         e.ball_materials.end());
+  require_pair_law_parameters(model, e.ball_materials);
+
   const BodySteps steps =
       derive_time_step(e, particles.radius, particles.material, particles.clump);
   const std::vector<double>& ball_dt = steps.ball;
@@ -267,13 +277,6 @@ Simulation::Simulation(const Model& model, const ParticleSet& input)
 
   e.plan = plan_levels(particles.radius, lower, upper, model.periodic, e.skin);
   e.builder = NeighborBuilder(e.plan, e.box);
-  for (int m : particles.material)
-    e.ball_materials.push_back(m);
-  for (const ClumpBody& c : particles.clumps)
-    e.ball_materials.push_back(c.material);
-  std::sort(e.ball_materials.begin(), e.ball_materials.end());
-  e.ball_materials.erase(std::unique(e.ball_materials.begin(), e.ball_materials.end()),
-                         e.ball_materials.end());
   e.law = make_law_pass(model, e.walls_host, e.ball_materials);
   e.bonding_gap = bonding_gap_table(model);
 
