@@ -26,8 +26,8 @@ LawParameters parameters_from(ContactLaw law, const double* values, std::int64_t
       throw InputError(checkpoint_path,
                        fmt::format("{} parameters for law '{}', which has {}", count, law_name(law),
                                    sizeof(Pair) / sizeof(double)));
-    Pair p;
-    std::memcpy(&p, values, sizeof(Pair));
+    Pair p; // trivially copyable (parameter_doubles asserts it); void*: no -Wclass-memaccess
+    std::memcpy(static_cast<void*>(&p), values, sizeof(Pair));
     return p;
   } else {
     throw InputError(checkpoint_path, "pair-law parameters of an unknown law");
