@@ -6,10 +6,10 @@
 //
 // The bed: ball radii 0.59-9.5 mm (diameters 1.18-19 mm, the seed's packing model 3 range, size
 // ratio 16) in a 0.3 m square box, placed by random sequential addition (largest first) at 40 %
-// solids, then settled under gravity with soft grains (E 3 MPa, so the settling needs 100x fewer
-// steps; their overlaps are ~1 % of a radius) for at most 20 minutes or to an unbalanced ratio
-// of 1e-2, and cached as a particle CSV (x,y,z,d in m):
-//   MIXDEM_BENCH_SETTLE=bed80k.csv build/release/bench/dem_bench   (writes the cache, ~minutes)
+// solids. Unsettled it has few contacts; the settled bed is that packing grown in place until it
+// jams at ~5 contacts per ball (bench/dense_bed.hpp: no gravity settle, which at E 30 GPa needs
+// hours), cached as a particle CSV:
+//   MIXDEM_BENCH_SETTLE=bed80k.csv build/release/bench/dem_bench   (writes the cache, minutes)
 //   MIXDEM_BENCH_BED=bed80k.csv build/release/bench/dem_bench      (benchmarks on it)
 // The benchmark itself runs the settled bed with the real constants: Hertz-Mindlin, E 30 GPa,
 // mu 0.5, walls 300 GPa, gravity, local damping 0.7, dt 0.2 x Rayleigh time. Without a cache
@@ -19,7 +19,9 @@
 // BM_NeighborBuild the build time per ball against size ratio (flat within 3x over a ratio of 50);
 // BM_Accumulate* the full list against half list + ScatterView (docs/decisions.md).
 #if defined(MIXDEM_WITH_DEM)
+#include "bench/dense_bed.hpp"
 #include "bench/kokkos_context.hpp"
+#include "host/dem/particle_csv.hpp"
 #include "host/dem/simulation.hpp"
 #include "kokkos_kernels/neighbor/geometry_upload.hpp"
 #include "kokkos_kernels/neighbor/neighbor_list.hpp"
@@ -142,43 +144,22 @@ ParticleSet unsettled_bed(int target, double* height) {
   return p;
 }
 
+// A bed from a particle CSV (host/dem/particle_csv.hpp: the one MIXDEM_BENCH_SETTLE writes, or
+// the particles.csv of `mixdem pack inputs/dem/law_bed.toml`); `height` is its top.
 ParticleSet read_bed(const std::string& path, double* height) {
-  std::ifstream in(path);
-  ParticleSet p;
-  std::string line;
-  std::getline(in, line); // header x,y,z,d
-  double x, y, z, d;
-  char comma;
+  const ParticleSet p = read_particle_csv(path);
   *height = 0.0;
-  while (in >> x >> comma >> y >> comma >> z >> comma >> d) {
-    p.add(static_cast<std::int64_t>(p.size()), {x, y, z}, 0.5 * d);
-    *height = std::max(*height, z + 0.5 * d);
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    *height = std::max(*height, p.position[i].z + p.radius[i]);
   return p;
 }
 
-// Settles the unsettled packing with soft grains and writes the cache (see the header).
+// Grows the unsettled packing until it jams (bench/dense_bed.hpp) and writes the cache.
 int settle(const std::string& path) {
   double height = 0.0;
   const ParticleSet start = unsettled_bed(80000, &height);
-  Simulation sim(box_model(height, 3e6), start);
-  RunLimits limits;
-  limits.unbalanced_ratio = 1e-2;
-  limits.max_wall_seconds = 1200.0;
-  limits.check_interval = 500;
-  const RunReport report = sim.run(limits, [](const Progress& p) {
-    std::fprintf(stderr, "cycle %ld  %.0f cycles/s  unbalanced %.3g\n", p.cycle, p.cycles_per_s,
-                 p.unbalanced_ratio);
-  });
-  std::fprintf(stderr, "settled: %ld cycles, ratio %.3g, %zu contacts\n", report.cycles,
-               report.unbalanced_ratio, sim.contact_count());
-  const ParticleSet p = sim.particles();
-  std::ofstream out(path);
-  out.precision(17);
-  out << "x,y,z,d\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    out << p.position[i].x << ',' << p.position[i].y << ',' << p.position[i].z << ','
-        << 2.0 * p.radius[i] << '\n';
+  const ParticleSet bed = grow_until_jammed(box_model(height, 30e9), start, height, GrowthPlan{});
+  write_particle_csv(path, bed, "dem_bench MIXDEM_BENCH_SETTLE: the jammed bed of BM_LawBed");
   return 0;
 }
 
@@ -197,7 +178,7 @@ void time_cycles(benchmark::State& state, Simulation& sim, int cycles) {
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * cycles, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["balls"] = n;
-  state.counters["contacts_per_ball"] = 2.0 * sim.contact_count() / n;
+  state.counters["contacts_per_ball"] = contacts_per_ball(sim);
   state.counters["rebuilds_per_1000_cycles"] =
       1000.0 * (sim.neighbor_builds() - builds_before) / static_cast<double>(total);
 }
@@ -260,7 +241,10 @@ void BM_LawBed(benchmark::State& state) {
   } else if (kind == 3) {
     pair.law = ContactLaw::HertzMindlin;
     model.materials.push_back(model.materials[0]);
-    model.pair_laws.push_back({2, 2, ContactLaw::Linear}); // makes the model mix laws
+    PairLaw linear; // makes the model mix laws
+    linear.material_a = linear.material_b = 2;
+    linear.law = ContactLaw::Linear;
+    model.pair_laws.push_back(linear);
     ParticleSet with_second = particles;
     with_second.material.back() = 2; // one ball of the second material: the mixed pass
     model.pair_laws.push_back(pair);

@@ -13,8 +13,9 @@
 #                     11.5 mm balls, written here); --box X Y Z goes with it (default 0.3 0.3 0.4)
 #   --cycles N        cycles of the comparison (default 2000)
 #   --no-lammps       skip the comparison
-#   --law-bed CSV     also run dem_bench BM_LawBed on this settled bed (MIXDEM_BENCH_SETTLE writes
-#                     one) and give each contact law's rate per the Hertz-Mindlin bed's
+#   --law-bed CSV     also run dem_bench BM_LawBed on this settled bed and give each contact law's
+#                     rate per the Hertz-Mindlin bed's; a missing file is written first
+#                     (MIXDEM_BENCH_SETTLE: the bench bed grown until it jams, minutes)
 #   --out DIR         raw results (Google Benchmark JSON, comparison.json); default build/bench-summary
 # Threads: OMP_NUM_THREADS (default: all cores); the comparison gives LAMMPS as many MPI ranks.
 set -euo pipefail
@@ -33,9 +34,9 @@ while [ $# -gt 0 ]; do
     --lammps-bed) [ -r "${2:-}" ] || die "--lammps-bed: cannot read '${2:-}'"; bed=$(realpath "$2"); shift 2 ;;
     --box) [ $# -ge 4 ] || die "--box needs three lengths in metres"; box=("$2" "$3" "$4"); shift 4 ;;
     --no-lammps) lammps=0; shift ;;
-    --law-bed) [ -r "${2:-}" ] || die "--law-bed: cannot read '${2:-}'"; law_bed=$(realpath "$2"); shift 2 ;;
+    --law-bed) [ -n "${2:-}" ] || die "--law-bed needs a file"; law_bed=$(realpath -m "$2"); shift 2 ;;
     --out) [ -n "${2:-}" ] || die "--out needs a folder"; out=$2; shift 2 ;;
-    -h | --help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
 done
@@ -57,10 +58,11 @@ bench() {
     --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
     --benchmark_format=json --benchmark_out_format=json --benchmark_out="$out/$name.json" >/dev/null
 }
-# file benchmark-name-prefix field: the median (or the only run) of one field.
+# file benchmark-name-prefix field [aggregate]: the median (or the only run) of one field, or
+# another aggregate of the repetitions (cv: standard deviation / mean).
 value() {
-  jq -r --arg p "$2" --arg f "$3" '[.benchmarks[] | select(.name | startswith($p))
-    | select((.aggregate_name // "median") == "median")][0][$f] // empty' "$out/$1.json"
+  jq -r --arg p "$2" --arg f "$3" --arg a "${4:-median}" '[.benchmarks[] | select(.name | startswith($p))
+    | select((.aggregate_name // "median") == $a)][0][$f] // empty' "$out/$1.json"
 }
 # printf with a number that may be missing.
 fmt() { if [ -n "$2" ]; then LC_ALL=C printf "$1" "$2"; else printf 'n/a'; fi; }
@@ -71,6 +73,10 @@ bench lattice1 dem_bench 'BM_RestingLattice/100000/' 1
 bench lanes lanes_bench 'BM_ContactLanes'
 bench vma vma_bench 'BM_VmaPrediction/65536'
 bench design design_bench 'BM_'
+if [ -n "$law_bed" ] && [ ! -e "$law_bed" ]; then
+  echo "summary: growing the law bed into $law_bed" >&2
+  MIXDEM_BENCH_SETTLE="$law_bed" "$bin/dem_bench" || die "writing the law bed $law_bed failed"
+fi
 [ -z "$law_bed" ] || MIXDEM_BENCH_BED="$law_bed" bench laws dem_bench 'BM_LawBed/'
 
 rate=() bytes=()
@@ -93,9 +99,15 @@ optimize_ms=$(value design BM_OptimizeAppendixC real_time)
 law_row=""
 if [ -n "$law_bed" ]; then
   law_rate=()
-  for k in 0 1 2 4 3; do law_rate+=("$(value laws "BM_LawBed/law:$k/" particle_steps_per_s)"); done
+  law_spread=0
+  for k in 0 1 2 4 3; do
+    law_rate+=("$(value laws "BM_LawBed/law:$k/" particle_steps_per_s)")
+    law_spread=$(awk -v s="$law_spread" -v c="$(value laws "BM_LawBed/law:$k/" particle_steps_per_s cv)" \
+      'BEGIN { print (c != "" && c > s) ? c : s }')
+  done
+  law_contacts=$(value laws "BM_LawBed/law:0/" contacts_per_ball)
   per_hertz() { fmt '%.2f' "$(awk -v x="$1" -v h="${law_rate[0]}" 'BEGIN { if (x != "" && h > 0) print x / h }')"; }
-  law_row="| contact laws on the settled bed ${law_bed##*/}, per Hertz-Mindlin's $(mega "${law_rate[0]}") particle-steps/s: Burger's / contact bond / parallel bond / Hertz-Mindlin through the mixed pass, $threads threads | $(per_hertz "${law_rate[1]}") / $(per_hertz "${law_rate[2]}") / $(per_hertz "${law_rate[3]}") / $(per_hertz "${law_rate[4]}") | \`dem_bench BM_LawBed\` |"
+  law_row="| contact laws on the settled bed ${law_bed##*/} ($(fmt '%.1f' "$law_contacts") contacts per ball), per Hertz-Mindlin's $(mega "${law_rate[0]}") particle-steps/s: Burger's / contact bond / parallel bond / Hertz-Mindlin through the mixed pass, $threads threads | $(per_hertz "${law_rate[1]}") / $(per_hertz "${law_rate[2]}") / $(per_hertz "${law_rate[3]}") / $(per_hertz "${law_rate[4]}") (largest spread of a law's rate over the repetitions: $(fmt '%.0f' "$(awk -v c="$law_spread" 'BEGIN { print 100 * c }')") %) | \`dem_bench BM_LawBed\` |"
 fi
 
 lammps_row=""
