@@ -7,10 +7,10 @@
 // The bed: ball radii 0.59-9.5 mm (diameters 1.18-19 mm, the seed's packing model 3 range, size
 // ratio 16) in a 0.3 m square box, placed by random sequential addition (largest first) at 40 %
 // solids. Unsettled it has few contacts; the settled bed is that packing grown in place until it
-// jams at ~5 contacts per ball (bench/dense_bed.hpp: no gravity settle, which at E 30 GPa needs
-// hours), cached as a particle CSV:
-//   MIXDEM_BENCH_SETTLE=bed80k.csv build/release/bench/dem_bench   (writes the cache, minutes)
-//   MIXDEM_BENCH_BED=bed80k.csv build/release/bench/dem_bench      (benchmarks on it)
+// jams (bench/dense_bed.hpp: no gravity settle, which at E 30 GPa needs hours), cached as a
+// particle CSV:
+//   MIXDEM_BENCH_SETTLE=bed.csv build/release/bench/dem_bench   (writes the cache, minutes)
+//   MIXDEM_BENCH_BED=bed.csv build/release/bench/dem_bench      (benchmarks on it)
 // The benchmark itself runs the settled bed with the real constants: Hertz-Mindlin, E 30 GPa,
 // mu 0.5, walls 300 GPa, gravity, local damping 0.7, dt 0.2 x Rayleigh time. Without a cache
 // it falls back to the unsettled packing (few contacts: its counters say so).
@@ -154,7 +154,8 @@ ParticleSet read_bed(const std::string& path, double* height) {
   return p;
 }
 
-// Grows the unsettled packing until it jams (bench/dense_bed.hpp) and writes the cache.
+// Grows the 80000-ball packing until it jams (bench/dense_bed.hpp) and writes the cache. Fewer
+// balls in the same box would leave a bed thinner than the largest balls.
 int settle(const std::string& path) {
   double height = 0.0;
   const ParticleSet start = unsettled_bed(80000, &height);

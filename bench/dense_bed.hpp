@@ -4,9 +4,12 @@
 // Gravity off, frictionless, a lid on the box, inertia from the contacts (density scaling, so
 // every relaxation needs tens of cycles whatever the stiffness): the radii grow by `growth`
 // each round and `relax_cycles` cycles push the new overlaps apart, until the balls hold
-// `contacts_per_ball` contacts on average (a frictionless jammed packing holds ~6 less its
-// rattlers). A gravity settle of the same bed at E 30 GPa needs physical time of ~0.1 s at steps
-// of ~1e-7 s (docs/decisions.md, "Contact laws at their own speed").
+// `contacts_per_ball` contacts on average. In a graded bed (size ratio 16) most fines rattle in
+// the skeleton's pores, so the mean stays near 3 at jamming; growing on to 3.6 overloaded the
+// skeleton until fines were pushed through the floor (a ball left the domain). The benchmark's
+// gravity relaxation then seats the rattlers. A gravity settle of the same bed at E 30 GPa needs
+// physical time of ~0.1 s at steps of ~1e-7 s (docs/decisions.md, "Contact laws at their own
+// speed").
 #include "host/dem/simulation.hpp"
 
 #include <cstdio>
@@ -14,11 +17,11 @@
 namespace mixdem::dem {
 
 struct GrowthPlan {
-  double growth = 1.01;           // radius factor per round while the balls barely touch
-  double jamming_growth = 1.002;  // and from one contact per ball on
-  long relax_cycles = 150;        // cycles per round
-  double contacts_per_ball = 5.0; // target (2 x contacts / balls, walls included)
-  int max_rounds = 200;
+  double growth = 1.03;           // radius factor per round while the balls barely touch
+  double jamming_growth = 1.003;  // and from half a contact per ball on
+  long relax_cycles = 100;        // cycles per round
+  double contacts_per_ball = 3.0; // target (2 x contacts / balls, walls included)
+  int max_rounds = 80;
 };
 
 // Ball-ball and ball-wall contacts per ball, as the benchmarks report it.
@@ -46,7 +49,7 @@ inline ParticleSet grow_until_jammed(const Model& box, ParticleSet balls, double
   m.walls.push_back(lid);
   double z = 0.0, scale = 1.0;
   for (int round = 1; round <= plan.max_rounds && z < plan.contacts_per_ball; ++round) {
-    const double g = z < 1.0 ? plan.growth : plan.jamming_growth;
+    const double g = z < 0.5 ? plan.growth : plan.jamming_growth;
     scale *= g;
     for (double& r : balls.radius)
       r *= g;

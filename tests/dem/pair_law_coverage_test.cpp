@@ -14,13 +14,14 @@ namespace {
 // Two rock balls resting on a steel floor, touching each other: rock 0, steel 1, and a second
 // steel (2) that only a wall has, so wall-wall pairs exist in the material table.
 std::pair<Model, ParticleSet> two_balls_on_a_floor() {
+  const auto material = [](const char* name, double young_modulus) {
+    Material mat;
+    mat.name = name;
+    mat.young_modulus = young_modulus;
+    return mat;
+  };
   Model m;
-  Material rock, steel;
-  rock.name = "rock";
-  rock.young_modulus = 30e6;
-  steel.name = "steel";
-  steel.young_modulus = 300e6;
-  m.materials = {rock, steel, steel};
+  m.materials = {material("rock", 30e6), material("steel", 300e6), material("steel", 300e6)};
   m.local_damping = 0.7;
   m.domain_min = {-0.05, -0.05, -0.01};
   m.domain_max = {0.05, 0.05, 0.1};
@@ -95,10 +96,12 @@ TEST(PairLawCoverage, PairLawWithoutItsPairIsRefusedNamingIt) {
   }
 }
 
-// Every pair a ball forms has Burger's parameters; the wall-wall pairs (1-1, 1-2, 2-2) and
-// model.law = burgers for them have none, and need none: the bed builds and runs.
+// Every pair a ball forms has Burger's parameters; the wall-wall pairs (1-1, 1-2, 2-2), a
+// material nothing has (3) and model.law = burgers for them have none, and need none: the bed
+// builds and runs.
 TEST(PairLawCoverage, WallWallPairsNeedNoParameters) {
   auto [model, particles] = two_balls_on_a_floor();
+  model.materials.push_back(model.materials[0]);
   model.law = ContactLaw::Burgers;
   for (int m : {0, 1, 2})
     model.pair_laws.push_back(pair_law(m, 0, ContactLaw::Burgers, burgers()));
