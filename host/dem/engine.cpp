@@ -76,7 +76,7 @@ typename Law::Pair pair_parameters(const Model& model, int material_a, int mater
 template <class Law, class WallLaw = Law> class LawPassOf final : public LawPass {
 public:
   // `law`: the balls' one law (a single-law pass), ignored by the mixed pass; `ball_materials`:
-  // the materials balls have.
+  // the materials balls have, sorted.
   LawPassOf(const Model& model, const std::vector<WallGeometry>& walls, ContactLaw law,
             const std::vector<int>& ball_materials) {
     using Pass = ForcePass<Law, WallLaw>;
