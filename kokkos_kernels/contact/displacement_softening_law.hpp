@@ -116,13 +116,7 @@ struct DisplacementSofteningLaw {
     return_to_strength(fn, fs, up, p.normal_stiffness, p.shear_stiffness, p);
     st.plastic_displacement = up;
     st.broken = up >= p.max_plastic_displacement ? 1.0 : 0.0;
-    st.normal_force = fn;
-    st.shear_force = fs;
-    ContactForce out;
-    out.normal = fn;
-    out.force = fn * k.normal + fs;
-    out.stiffness = p.normal_stiffness + p.shear_stiffness;
-    return out;
+    return point_bond_step(st, k, p, fn, fs);
   }
 };
 
