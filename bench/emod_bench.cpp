@@ -13,6 +13,7 @@
 #if defined(MIXDEM_WITH_DEM)
 #include "bench/kokkos_context.hpp"
 #include "host/lab/emod_run.hpp"
+#include "host/lab/loading_model.hpp"
 #include "host/lab/specimen_run.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -32,8 +33,9 @@ EmodDeck bench_deck() {
 
 void BM_EmodCondition(benchmark::State& state) {
   const EmodDeck deck = bench_deck();
-  const dem::Simulation specimen =
-      saved_specimen(deck, specimen_output_directory(deck.specimen, {}));
+  const TestSpecimen made =
+      test_specimen(deck.specimen, specimen_output_directory(deck.specimen, {}));
+  const dem::Simulation& specimen = made.simulation;
   const double kelvin_70f = (70.0 - 32.0) / 1.8 + 273.15;
   ConditionResult r;
   for (auto _ : state) {
@@ -54,8 +56,7 @@ BENCHMARK(BM_EmodCondition)->UseManualTime()->Unit(benchmark::kSecond)->Iteratio
 void BM_SpecimenHertzCycles(benchmark::State& state) {
   const EmodDeck deck = bench_deck();
   const std::filesystem::path dir = specimen_output_directory(deck.specimen, {});
-  saved_specimen(deck, dir);
-  dem::Simulation sim = dem::Simulation::restart((dir / "specimen" / "checkpoint.h5").string());
+  dem::Simulation sim = test_specimen(deck.specimen, dir).simulation;
   constexpr long cycles = 500;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();

@@ -53,6 +53,7 @@ ModelParameters read_model(const io::DeckTable& root) {
   const io::DeckTable d = root.table("damage");
   p.damage = {d.number("d11"), d.number("d12"), d.number("d13"),
               d.number("d21"), d.number("d22"), d.number("d23")};
+  p.damage.w1_axis = damage_axis_from_name(d.string_or("w1_axis", "loading"));
   validate(p);
   return p;
 }
@@ -106,6 +107,15 @@ RutDeck read_rut_deck(const io::DeckTable& root) {
     if (test.increments < 10 || test.increments > 10000000)
       throw t.error("increments", fmt::format("{} must be in [10, 1e7]", test.increments));
   }
+  // The ram's whole travel as a strain: below 1e-7 nothing is measured; above 1 the specimen is
+  // crushed flat, far past what the model describes.
+  const double travel = test.strain_rate * test.duration_s;
+  if (strain_controlled && !(travel >= 1e-7 && travel <= 1))
+    throw t.error("rate", fmt::format("{} over {:g} s strains the specimen by {:.3g} ({} {:g} mm); "
+                                      "the rate x duration over it must lie in [1e-7, 1]",
+                                      t.string("rate"), test.duration_s, travel,
+                                      idt ? "diameter" : "height",
+                                      1e3 * (idt ? d.diameter_m : d.height_m)));
   if (test.kind == TestKind::triaxial || test.kind == TestKind::creep ||
       test.kind == TestKind::repeated) {
     test.confining_pa = t.quantity("confining", Dimension::Pressure);
@@ -140,13 +150,13 @@ std::string model_sections_toml(const ModelParameters& p) {
       "in_loading_surface = {}\n\n"
       "[viscoplastic]\neta = {:.17g}\nm = {:.17g}\nx = {:.17g}\nl = {:.17g}\nalpha = {:.17g}\n\n"
       "[damage]\nd11 = {:.17g}\nd12 = {:.17g}\nd13 = {:.17g}\nd21 = {:.17g}\nd22 = {:.17g}\n"
-      "d23 = {:.17g}\n",
+      "d23 = {:.17g}\nw1_axis = \"{}\"\n",
       p.elastic.poisson, p.elastic.modulus_number, p.elastic.lambda, p.elastic.atmospheric_pa,
       p.surface.cohesion_pa, p.surface.friction_rad, p.anisotropy.delta, p.anisotropy.xi,
       p.anisotropy.mu, p.anisotropy.zeta, p.anisotropy.in_loading_surface ? "true" : "false",
       p.viscoplastic.eta, p.viscoplastic.m, p.viscoplastic.x, p.viscoplastic.l,
       p.viscoplastic.alpha, p.damage.d11, p.damage.d12, p.damage.d13, p.damage.d21, p.damage.d22,
-      p.damage.d23);
+      p.damage.d23, damage_axis_name(p.damage.w1_axis));
 }
 
 } // namespace mixdem::cli

@@ -67,6 +67,9 @@ double own_parameters_step(const LawParameters& parameters, const Material& m, d
           if constexpr (std::is_same_v<Pair, BurgersLaw::Pair>) {
             oscillator(BurgersLaw{});
             dt = std::min(dt, BurgersLaw::max_stable_step(p, 0.0));
+          } else if constexpr (std::is_same_v<Pair, BurgersSofteningLaw::Pair>) {
+            oscillator(BurgersSofteningLaw{});
+            dt = std::min(dt, BurgersLaw::max_stable_step(BurgersSofteningLaw::burgers(p), 0.0));
           } else if constexpr (std::is_same_v<Pair, DisplacementSofteningLaw::Pair>) {
             oscillator(DisplacementSofteningLaw{});
           } else if constexpr (std::is_same_v<Pair, ContactBondLaw::Pair>) {
@@ -95,6 +98,9 @@ double ball_critical_time_step(const Model& model, int material, double r,
     // their stiffness; the laws with parameters of their own: their own bound.
     const ContactLaw law = p ? p->law : model.law;
     const bool own = law != ContactLaw::Linear && law != ContactLaw::HertzMindlin;
+    // Without a pair law no ball or wall of `other` meets this ball: Simulation checked that
+    // every pair that forms has its parameters (require_pair_law_parameters).
+    if (own && !p) continue;
     dt = std::min(
         dt, own ? own_parameters_step(p->parameters, m, r)
                 : ball_critical_time_step(law, m, r, stiffest_wall_modulus, stiffest_wall_poisson));

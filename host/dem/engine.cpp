@@ -3,6 +3,7 @@
 #include "host/dem/contact_stiffness.hpp"
 #include "kokkos_kernels/clump/clump_pass.hpp"
 #include "kokkos_kernels/contact/burgers_law.hpp"
+#include "kokkos_kernels/contact/burgers_softening_law.hpp"
 #include "kokkos_kernels/contact/contact_bond_law.hpp"
 #include "kokkos_kernels/contact/displacement_softening_law.hpp"
 #include "kokkos_kernels/contact/hertz_mindlin_law.hpp"
@@ -27,7 +28,7 @@ namespace {
 
 // Every law of the engine, in ContactLaw's order: the pass of a bed that mixes laws.
 using AnyLaw = MixedLaw<LinearLaw, HertzMindlinLaw, BurgersLaw, DisplacementSofteningLaw,
-                        ContactBondLaw, ParallelBondLaw>;
+                        ContactBondLaw, ParallelBondLaw, BurgersSofteningLaw>;
 
 template <class Law, class = void> struct FromMaterials : std::false_type {};
 template <class Law>
@@ -76,7 +77,7 @@ typename Law::Pair pair_parameters(const Model& model, int material_a, int mater
 template <class Law, class WallLaw = Law> class LawPassOf final : public LawPass {
 public:
   // `law`: the balls' one law (a single-law pass), ignored by the mixed pass; `ball_materials`:
-  // the materials balls have.
+  // the materials balls have, sorted.
   LawPassOf(const Model& model, const std::vector<WallGeometry>& walls, ContactLaw law,
             const std::vector<int>& ball_materials) {
     using Pass = ForcePass<Law, WallLaw>;
@@ -87,13 +88,17 @@ public:
         typename Pass::WallTable("mixdem::ForcePass::wall_pairs", nw > 0 ? nw : 1, nm);
     auto bb = Kokkos::create_mirror_view(m_pass.ball_pairs);
     auto bw = Kokkos::create_mirror_view(m_pass.wall_pairs);
-    // Pairs no ball can form keep default parameters: a single-law pass may not know their law.
+    // Pairs no ball can form (wall-wall, a material no ball has) keep default parameters: a
+    // single-law pass may not know their law, a law with parameters of its own has none there.
+    const auto is_ball = [&](int m) {
+      return std::binary_search(ball_materials.begin(), ball_materials.end(), m);
+    };
     const auto formed = [&](int a, int b, bool mixed) {
-      return model.law_between(a, b) == law || mixed;
+      return is_ball(b) && (model.law_between(a, b) == law || mixed);
     };
     for (int a = 0; a < nm; ++a)
       for (int b = 0; b < nm; ++b)
-        if (formed(a, b, std::is_same_v<Law, AnyLaw>))
+        if (is_ball(a) && formed(a, b, std::is_same_v<Law, AnyLaw>))
           bb(a, b) = pair_parameters<Law>(model, a, b, false);
     for (int w = 0; w < nw; ++w)
       for (int b = 0; b < nm; ++b)

@@ -1,21 +1,20 @@
 #include "host/lab/emod_run.hpp"
 
 #include "host/dem/clump_deck.hpp"
-#include "host/io/atomic_file.hpp"
 #include "host/io/hdf5_file.hpp"
 #include "host/io/line_plot.hpp"
-#include "host/lab/specimen_fingerprint.hpp"
+#include "host/lab/fahrenheit.hpp"
+#include "host/lab/loading_model.hpp"
+#include "host/lab/results_table.hpp"
 #include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
-#include "mixdem_version.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 
 namespace mixdem::lab {
 
@@ -23,10 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double pi = 3.14159265358979323846;
-
-double fahrenheit(double kelvin) {
-  return math::units::c_to_f(kelvin - 273.15);
-}
 
 std::string label(const EmodCondition& c) {
   return fmt::format("{:g}F_{:g}Hz", std::round(fahrenheit(c.temperature_k) * 100.0) / 100.0,
@@ -70,44 +65,30 @@ dem::BurgersLaw::Pair relaxed_wall_spring(const dem::Material& aggregate, const 
 }
 
 // The mastic between aggregate pebbles: Burger's, dashpots divided by s; every contact, the
-// mastic's and the walls', starts stress-free in the compacted geometry (the films bonded in the
-// relaxed state), so the test starts at rest and the seating servo sets the mean stress; no gravity
-// (the unstressed mastic would creep under the specimen's weight, a drift the AMPT does not see),
-// no local damping (it would add to the phase angle), true masses.
+// mastic's and the walls' (relaxed_wall_spring, for every material but the aggregate: the
+// specimen's balls are all aggregate), starts stress-free in the compacted geometry (the films
+// bonded in the relaxed state), so the test starts at rest and the seating servo sets the mean
+// stress; the rest is loading_model.hpp's (no gravity: the unstressed mastic would creep under the
+// specimen's weight, a drift the AMPT does not see; no local damping, which would add to the phase
+// angle; true masses).
 dem::Model test_model(const dem::Model& specimen, int aggregate, const dem::BurgersLaw::Pair& p,
                       const std::vector<dem::Wall>& walls, const EmodSpec& e, double r_mean) {
-  dem::Model m = specimen;
-  m.law = dem::ContactLaw::Linear; // no pair is left to it: all are below
-  m.materials[aggregate].young_modulus = e.aggregate_modulus;
-  const std::optional<int> side_material = e.side_material;
-  m.walls = walls;
-  for (std::size_t k = 0; k < m.walls.size(); ++k) {
-    m.walls[k].velocity = {0, 0, 0};
-    if (k >= first_side_wall && side_material) m.walls[k].material = *side_material;
-  }
-  m.gravity = {0, 0, 0};
-  m.local_damping = 0.0;
-  m.density_scaling = false;
-  m.contact_stiffness_scaling = false;
-  m.time_step.reset();
-  m.pair_laws.clear();
   dem::PairLaw mastic;
-  mastic.material_a = mastic.material_b = aggregate;
   mastic.law = dem::ContactLaw::Burgers;
   mastic.parameters = p;
-  m.pair_laws.push_back(mastic);
-  // Every other material may be a wall's (the specimen's balls are all aggregate).
-  for (int w = 0; w < static_cast<int>(m.materials.size()); ++w) {
+  std::vector<dem::PairLaw> wall_laws;
+  for (int w = 0; w < static_cast<int>(specimen.materials.size()); ++w) {
     if (w == aggregate) continue;
     dem::PairLaw spring;
     spring.material_a = aggregate;
     spring.material_b = w;
     spring.law = dem::ContactLaw::Burgers;
-    spring.parameters =
-        relaxed_wall_spring(m.materials[aggregate], m.materials[w], e.aggregate_modulus, r_mean);
-    m.pair_laws.push_back(spring);
+    spring.parameters = relaxed_wall_spring(specimen.materials[aggregate], specimen.materials[w],
+                                            e.aggregate_modulus, r_mean);
+    wall_laws.push_back(spring);
   }
-  return m;
+  return loading_model(specimen, aggregate, mastic, walls, e.side_material, e.aggregate_modulus,
+                       wall_laws);
 }
 
 // First axial mode of the specimen as a bar between its platens, c / (2 H), c = sqrt(E / rho) with
@@ -116,10 +97,6 @@ double natural_frequency(const dem::Model& m, const dem::ParticleSet& p, double 
                          double modulus) {
   const double density = dem::total_mass(m, p) / (area * height);
   return std::sqrt(modulus / density) / (2.0 * height);
-}
-
-double platen_gap(const std::vector<dem::Wall>& w) {
-  return w[top_platen].point.z - w[bottom_platen].point.z;
 }
 
 // One test at time scale s (s = 0: the first estimate, from the instantaneous modulus K_mn / L
@@ -315,38 +292,7 @@ std::string csv_text(const nlohmann::json& results) {
   return t;
 }
 
-bool same_condition(const nlohmann::json& r, const EmodCondition& c) {
-  return std::fabs(r["temperature_f"].get<double>() - fahrenheit(c.temperature_k)) < 0.01 &&
-         std::fabs(r["frequency_hz"].get<double>() - c.frequency_hz) < 1e-9 * c.frequency_hz;
-}
-
-// A saved specimen serves only the deck that made it: its results.json keeps the fingerprint of
-// the specimen's keys (specimen_fingerprint.hpp). Anything else is refused, not rebuilt: the
-// conditions kept beside it were measured on the old specimen.
-void require_same_specimen(const std::filesystem::path& specimen_dir, const SpecimenDeck& deck) {
-  std::ifstream in(specimen_dir / "results.json");
-  const nlohmann::json made = nlohmann::json::parse(in, nullptr, false);
-  const bool same = !made.is_discarded() && made.contains("specimen_fingerprint") &&
-                    made["specimen_fingerprint"] == specimen_fingerprint(deck.text);
-  if (!same)
-    throw InputError("output.directory",
-                     fmt::format("the specimen saved in '{}' was not made from this deck's "
-                                 "specimen keys; delete that folder (and the results beside it) "
-                                 "or choose another output directory",
-                                 specimen_dir.string()));
-}
-
 } // namespace
-
-dem::Simulation saved_specimen(const EmodDeck& deck, const std::filesystem::path& dir) {
-  const std::filesystem::path folder = dir / "specimen";
-  // The specimen's results.json is written last: without it the specimen is made (again).
-  if (std::filesystem::exists(folder / "results.json"))
-    require_same_specimen(folder, deck.specimen);
-  else
-    run_specimen(deck.specimen, {folder.string()});
-  return dem::Simulation::restart((folder / "checkpoint.h5").string());
-}
 
 EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
   std::vector<EmodCondition> conditions = options.conditions;
@@ -361,37 +307,19 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
 
   namespace fs = std::filesystem;
   const fs::path dir = specimen_output_directory(deck.specimen, {options.output_directory});
-  const fs::path checkpoint = dir / "specimen" / "checkpoint.h5";
-  const dem::Simulation specimen = saved_specimen(deck, dir);
+  const TestSpecimen made = test_specimen(deck.specimen, dir);
 
-  nlohmann::json j;
-  j["mixdem_version"] = version_string;
-  j["deck_file"] = deck.specimen.file;
-  j["deck"] = deck.specimen.text;
-  j["specimen_checkpoint"] = checkpoint.string();
-  j["results"] = nlohmann::json::array();
-  const fs::path results_file = dir / "results.json";
-  if (fs::exists(results_file)) {
-    std::ifstream in(results_file);
-    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (!old.is_discarded() && old.contains("results") && old["results"].is_array())
-      j["results"] = old["results"];
-  }
+  ResultsTable table(dir, deck.specimen, made.checkpoint, csv_text);
   std::string report;
   for (const EmodCondition& c : conditions) {
-    bool done = false;
-    for (const nlohmann::json& r : j["results"])
-      done = done || same_condition(r, c);
-    if (done) {
+    if (table.has(fahrenheit(c.temperature_k), "frequency_hz", c.frequency_hz)) {
       report += label(c) + ": kept from an earlier run\n";
       continue;
     }
-    const ConditionResult r = run_condition(specimen, deck, c);
+    const ConditionResult r = run_condition(made.simulation, deck, c);
     write_history(dir / ("history_" + label(c) + ".h5"), r, deck.specimen.text);
     write_hysteresis(dir / ("hysteresis_" + label(c)), r);
-    j["results"].push_back(result_json(r));
-    io::write_file_atomically(results_file.string(), j.dump(2) + "\n");
-    io::write_file_atomically((dir / "results.csv").string(), csv_text(j["results"]));
+    table.add(result_json(r));
     report +=
         fmt::format("{}: |E*| {:.5g} MPa, phase {:.2f} deg (eq. 9.10: {:.5g} MPa, {:.2f} "
                     "deg), fit R2 {:.4f} / {:.4f}, platens differ by {:.2f} %, s = {:.4g}, "
@@ -401,10 +329,9 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
                     r.analysis.stress_r_squared, r.analysis.strain_r_squared,
                     100.0 * r.analysis.platen_mismatch, r.time_scale, r.kinetic_to_strain_energy);
   }
-  io::write_file_atomically(results_file.string(), j.dump(2) + "\n");
-  io::write_file_atomically((dir / "results.csv").string(), csv_text(j["results"]));
+  table.write();
   EmodResult out;
-  out.results = j;
+  out.results = table.json();
   out.report = report + fmt::format("outputs in {}\n", dir.string());
   return out;
 }

@@ -1,5 +1,6 @@
 #include "host/lab/emod_calibration.hpp"
 #include "host/lab/emod_run.hpp"
+#include "host/lab/loading_model.hpp"
 #include "tests/lab/lab_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +44,8 @@ TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
                                                  "cycles = 3\nanalysed_cycles = 2");
   ASSERT_NE(cheap, text);
   const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, cheap));
-  const dem::Simulation specimen = lab::saved_specimen(deck, dir.path() + "/out");
+  const lab::TestSpecimen made = lab::test_specimen(deck.specimen, dir.path() + "/out");
+  const dem::Simulation& specimen = made.simulation;
   // Table 9-3 at 70 F (the rows the seed publishes).
   const std::vector<contact::DynamicModulus> measured{
       {25.0, 5036e6, 28.9}, {1.0, 1465e6, 36.3}, {0.1, 472e6, 36.0}};

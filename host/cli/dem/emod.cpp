@@ -2,9 +2,9 @@
 // at the deck's temperatures x frequencies or the subset given by --temperature / --frequency.
 #include "host/cli/commands_list.hpp"
 #include "host/cli/dem/emod_calibrate.hpp"
+#include "host/cli/dem/quantity_list.hpp"
 #include "host/cli/master_curve_json.hpp"
 #include "host/cli/output.hpp"
-#include "host/cli/quantity_list.hpp"
 #include "host/dem/kokkos_session.hpp"
 #include "host/io/atomic_file.hpp"
 #include "host/lab/emod_master_curve.hpp"

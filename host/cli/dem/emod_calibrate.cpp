@@ -4,12 +4,14 @@
 // predictions, printed beside the measurements and the macro Burger's body.
 #include "host/cli/dem/emod_calibrate.hpp"
 #include "host/cli/csv_columns.hpp"
+#include "host/cli/dem/quantity_list.hpp"
 #include "host/cli/output.hpp"
-#include "host/cli/quantity_list.hpp"
 #include "host/dem/kokkos_session.hpp"
 #include "host/io/atomic_file.hpp"
 #include "host/lab/emod_calibration.hpp"
 #include "host/lab/emod_run.hpp"
+#include "host/lab/fahrenheit.hpp"
+#include "host/lab/loading_model.hpp"
 #include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
 
@@ -30,10 +32,6 @@ struct CalibrateOptions {
   int max_tests = 6;
 };
 
-double fahrenheit(double k) {
-  return math::units::c_to_f(math::units::k_to_c(k));
-}
-
 // The rows of `path` at each temperature (temperature_f or _c, frequency_hz, e_star_<unit>,
 // phase_angle_deg).
 std::vector<std::vector<contact::DynamicModulus>> measured_at(const std::string& path,
@@ -50,7 +48,7 @@ std::vector<std::vector<contact::DynamicModulus>> measured_at(const std::string&
       if (std::fabs(temp[i] - k) < 0.01) out.back().push_back({freq[i], e[i], delta[i]});
     if (out.back().empty())
       throw InputError("--temperature",
-                       fmt::format("no measurements at {:g}F in {}", fahrenheit(k), path));
+                       fmt::format("no measurements at {:g}F in {}", lab::fahrenheit(k), path));
   }
   return out;
 }
@@ -87,7 +85,8 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
   co.max_tests = o.max_tests;
   const std::filesystem::path dir = lab::specimen_output_directory(deck.specimen, {o.output});
   dem::ensure_kokkos_initialized();
-  const dem::Simulation specimen = lab::saved_specimen(deck, dir);
+  const lab::TestSpecimen made = lab::test_specimen(deck.specimen, dir);
+  const dem::Simulation& specimen = made.simulation;
   std::vector<lab::TemperatureCalibration> done;
   nlohmann::json j;
   j["deck_file"] = deck.specimen.file;
@@ -101,7 +100,7 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
     const lab::TemperatureCalibration& c = done.back();
     nlohmann::json row = lab::calibration_json(c);
     text += fmt::format("{:g}F at {:g} Hz: measured {:.5g} MPa, {:.2f} deg\n",
-                        fahrenheit(c.temperature_k), o.calibration_hz, c.target.e_star * 1e-6,
+                        lab::fahrenheit(c.temperature_k), o.calibration_hz, c.target.e_star * 1e-6,
                         c.target.phase_angle_deg);
     for (const lab::CalibrationTest& t : c.tests)
       text += fmt::format("  a = {:<10.5g} b = {:<10.5g} virtual {:.5g} MPa, {:.2f} deg\n",

@@ -1,5 +1,6 @@
 #pragma once
-// Comma-separated quantities on the command line, each with its unit ("70F,100F", "10Hz, 0.1Hz").
+// Comma-separated command-line lists of quantities ("70F,100F", "10Hz, 0.1Hz", "10,100"), as the
+// lab commands' condition options take them.
 #include "math/units.hpp"
 
 #include <string>
@@ -7,7 +8,7 @@
 
 namespace mixdem::cli {
 
-// SI values; InputError naming `key` for an item without a unit or an empty list.
+// Each item with its unit (a bare number for Dimensionless); InputError naming `key` otherwise.
 std::vector<double> quantity_list(const std::string& text, math::units::Dimension dim,
                                   const std::string& key);
 

@@ -1,4 +1,4 @@
-#include "host/cli/quantity_list.hpp"
+#include "host/cli/dem/quantity_list.hpp"
 
 #include "math/error.hpp"
 
