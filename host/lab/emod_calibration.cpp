@@ -118,16 +118,20 @@ TemperatureCalibration calibrate_temperature(const dem::Simulation& specimen, co
       }
     }
     last = now;
-    // Newton step J dx = -r; the stiffness factor moves at most x30 per test (|E*| is linear in
-    // it), the relaxation factor x4 (the phase is not, in ln f).
+    // Newton step J dx = -r, shortened along its direction until the stiffness factor moves at
+    // most x30 per test (|E*| is linear in it) and the relaxation factor x4 (the phase is not, in
+    // ln f): clipping one component alone would leave the other's compensation for the full
+    // step (on the tiny specimen at 70 F that never converged).
     const double det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
     double step[2] = {-now.log_modulus / j[0][0], 0.0};
     if (std::fabs(det) > 1e-12) {
       step[0] = (-now.log_modulus * j[1][1] + now.phase_deg * j[0][1]) / det;
       step[1] = (-now.phase_deg * j[0][0] + now.log_modulus * j[1][0]) / det;
     }
-    x[0] += std::clamp(step[0], -std::log(30.0), std::log(30.0));
-    x[1] += std::clamp(step[1], -std::log(4.0), std::log(4.0));
+    const double shrink = std::min({1.0, std::log(30.0) / std::max(std::fabs(step[0]), 1e-300),
+                                    std::log(4.0) / std::max(std::fabs(step[1]), 1e-300)});
+    x[0] += shrink * step[0];
+    x[1] += shrink * step[1];
   }
   return c;
 }

@@ -31,35 +31,24 @@ TEST(EmodCalibration, FactorsScaleStiffnessesAndRelaxationTimes) {
 }
 
 // The whole loop on the tiny specimen at 70 F against Table 9-3's 1 Hz point (1465 MPa, 36.3
-// deg). Loose bars for CI (5 % and 2 degrees, 5 tests: the 20-clump specimen's response is
-// coarse); the product's defaults are the 3 % and 1 degree.
+// deg), with the product's bars (the 3 % and 1 degree, 6 tests at most) and the deck's own
+// test settings (4 cycles, automatic s): about 15 s of CPU.
 TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   test::TempDir dir("emod_calibration");
-  const std::string text =
-      test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
-                           "side_material = \"membrane\"\ntime_scale = 300");
-  // 3 cycles, the last 2 analysed, at s f = 300 Hz (the tiny specimen's first mode is ~20 kHz):
-  // the cheapest test the analysis accepts, so the loop fits in CI.
-  const std::string cheap = test::regex_replaced(text, "cycles = 4\nanalysed_cycles = 2",
-                                                 "cycles = 3\nanalysed_cycles = 2");
-  ASSERT_NE(cheap, text);
-  const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, cheap));
+  const lab::EmodDeck deck = lab::load_emod_deck(test::write_deck(dir, test::tiny_deck_text()));
   const lab::TestSpecimen made = lab::test_specimen(deck.specimen, dir.path() + "/out");
   const dem::Simulation& specimen = made.simulation;
   // Table 9-3 at 70 F (the rows the seed publishes).
   const std::vector<contact::DynamicModulus> measured{
       {25.0, 5036e6, 28.9}, {1.0, 1465e6, 36.3}, {0.1, 472e6, 36.0}};
-  lab::CalibrationOptions o;
-  o.modulus_tolerance = 0.05;
-  o.phase_tolerance_deg = 2.0;
-  o.max_tests = 5;
+  const lab::CalibrationOptions o; // 1 Hz, 3 %, 1 degree, 6 tests
   const lab::TemperatureCalibration c =
       lab::calibrate_temperature(specimen, deck, kelvin_70f, measured, o);
   ASSERT_TRUE(c.converged) << c.tests.size() << " tests, last " << c.tests.back().e_star * 1e-6
                            << " MPa " << c.tests.back().phase_deg << " deg";
   const lab::CalibrationTest& best = c.tests[c.best];
-  EXPECT_NEAR(best.e_star / 1465e6, 1.0, 0.05);
-  EXPECT_NEAR(best.phase_deg, 36.3, 2.0);
+  EXPECT_NEAR(best.e_star / 1465e6, 1.0, 0.03);
+  EXPECT_NEAR(best.phase_deg, 36.3, 1.0);
   // The first test is the seed's start: eq. (9.7) on the macro fit, factors 1.
   EXPECT_DOUBLE_EQ(c.tests.front().stiffness_factor, 1.0);
   EXPECT_DOUBLE_EQ(c.tests.front().relaxation_factor, 1.0);
@@ -67,7 +56,7 @@ TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   const std::string table = dir.path() + "/calibration.toml";
   std::ofstream(table) << lab::calibrated_toml({c}, 1.0);
   const lab::EmodDeck again = lab::load_emod_deck(test::write_deck(
-      dir, test::regex_replaced(cheap, "side_material = \"membrane\"",
+      dir, test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
                                 "side_material = \"membrane\"\nparameters = \"" + table + "\"")));
   const dem::BurgersLaw::Pair& read = lab::mastic_at(again.emod, kelvin_70f, "t").burgers;
   EXPECT_NEAR(read.normal.maxwell_stiffness / c.calibrated.normal.maxwell_stiffness, 1.0, 1e-8);
