@@ -145,7 +145,7 @@ ParticleSet unsettled_bed(int target, double* height) {
 }
 
 // A bed from a particle CSV (host/dem/particle_csv.hpp: the one MIXDEM_BENCH_SETTLE writes, or
-// the particles.csv of `mixdem pack inputs/dem/law_bed.toml`); `height` is its top.
+// the particles.csv of a `mixdem pack` run); `height` is its top.
 ParticleSet read_bed(const std::string& path, double* height) {
   const ParticleSet p = read_particle_csv(path);
   *height = 0.0;
