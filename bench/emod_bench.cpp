@@ -73,10 +73,7 @@ BENCHMARK(BM_SpecimenHertzCycles)->UseManualTime()->Unit(benchmark::kSecond)->It
 } // namespace
 } // namespace mixdem::lab
 
-int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
-}
+MIXDEM_KOKKOS_BENCHMARK_MAIN()
 #else
 #include <benchmark/benchmark.h>
 BENCHMARK_MAIN();

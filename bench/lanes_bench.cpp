@@ -167,10 +167,7 @@ BENCHMARK(BM_LawLanes<DisplacementSofteningLaw>)->Name("BM_LawLanes/displacement
 } // namespace
 } // namespace mixdem::dem
 
-int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  return mixdem::bench::run_kokkos_benchmarks(argc, argv);
-}
+MIXDEM_KOKKOS_BENCHMARK_MAIN()
 #else
 #include <benchmark/benchmark.h>
 BENCHMARK_MAIN();
