@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "host/cli/output.hpp"
+#include "host/cli/parse_error.hpp"
 #include "host/cli/version.hpp"
 #include "math/error.hpp"
 #include "mixdesign/text_file.hpp"
@@ -38,7 +39,7 @@ int run_cli(int argc, const char* const* argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::fprintf(stderr, "mixdem: error: %s\n", parse_error_line(app, e).c_str());
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "mixdem: error: %s\n", e.what());

@@ -5,6 +5,7 @@
 #include "host/cli/output.hpp"
 #include "host/sweep/design_sweep.hpp"
 #include "host/sweep/response_plots.hpp"
+#include "host/sweep/sweep_exit.hpp"
 #include "host/sweep/sweep_run.hpp"
 #include "math/error.hpp"
 #if defined(MIXDEM_WITH_MPI)
@@ -104,7 +105,9 @@ int run_cases(const SweepCliOptions& o, const sweep::SweepDeck& deck, sweep::Wor
                           s.cases, s.ok, s.failed, s.invalid, s.skipped, s.run,
                           s.interrupted ? "; interrupted, rerun to continue" : "",
                           (std::filesystem::path(o.output) / "results.csv").string()));
-  return s.interrupted ? 128 + s.stop_signal : 0;
+  const std::string failed = sweep::failed_cases_line(s);
+  if (!failed.empty()) std::fprintf(stderr, "mixdem: warning: sweep: %s\n", failed.c_str());
+  return sweep::sweep_exit_status(s);
 }
 
 int run_vectorised(const SweepCliOptions& o, const sweep::SweepDeck& deck, const CliContext& ctx) {
@@ -171,8 +174,10 @@ Command register_sweep(Subcommand app) {
       "the\nfigures named in [sweep.metrics] are gathered into DIR/results.csv and "
       "DIR/results.h5.\nA rerun skips completed cases; failing cases are recorded and do not stop "
       "the sweep;\nCtrl-C stops cleanly (exit 130). Under `mpirun -np N` (MPI builds) rank 0 deals "
-      "cases to\nwhichever rank is free.\nExit status: 0 when every case ran (failed ones "
-      "included), 2 for an invalid sweep deck\n(nothing runs), 128+signal when stopped.\n\n"
+      "cases to\nwhichever rank is free.\nExit status: 0 when some case gave results (failed "
+      "ones counted, and named on stderr),\n2 for an invalid sweep deck (nothing runs) or when "
+      "every case was refused as bad input,\n3 when no case gave results for another reason, "
+      "128+signal when stopped.\n\n"
       "Examples:\n  mixdem sweep inputs/sweeps/design_gradation.toml --output sweep-gradation\n"
       "  mpirun -np 4 mixdem sweep inputs/sweeps/packing_friction.toml --output runs "
       "--threads-per-rank 2\n  mixdem sweep inputs/sweeps/design_vectorised.toml --output big");

@@ -6,6 +6,7 @@
 #include "host/dem/particle_csv.hpp"
 #include "host/dem/restart_model.hpp"
 #include "host/io/atomic_file.hpp"
+#include "host/io/earlier_run.hpp"
 #include "host/io/line_plot.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
@@ -172,7 +173,10 @@ bool run_stages(const FvDeck& d, const fs::path& dir, int r, const FvRunOptions&
     s.particles.fractions.clear();
     s.particles.file = (stage_dir / "input.csv").string();
     s.output.directory = stage_dir.string();
-    if (!fs::exists(*s.particles.file)) {
+    // A stage input no piece of the stage has continued from is made again: one left by a run
+    // killed before its first checkpoint may come from another deck.
+    if (!fs::exists(stage_dir / "checkpoint.h5") &&
+        !fs::exists(stage_dir / "densify" / "checkpoint.h5")) {
       const ParticleSet input = stage_input(d, k, below, particle_seed * 1000 + k);
       fs::create_directories(stage_dir);
       write_particle_csv(*s.particles.file, input,
@@ -272,6 +276,44 @@ nlohmann::json by_sieve(const std::vector<mix::FvEntry>& e) {
   return j;
 }
 
+// The summary files of a pipeline (written when it completes) and of a repeat.
+bool is_summary_output(const std::string& f) {
+  return f == "fv_dem.json" || f == "fv_table.toml" || f == "fv_table.csv" || f == "fs.csv" ||
+         f == "stages.csv" || f == "stages.json" || f.rfind("fv_fs.", 0) == 0 ||
+         f.rfind("porosity.", 0) == 0;
+}
+bool is_repeat_output(const std::string& f) {
+  return f == "stages.csv";
+}
+
+fs::path repeat_directory(const fs::path& out, int repeats, int r) {
+  return repeats == 1 ? out : out / fmt::format("repeat_{:02d}", r + 1);
+}
+
+// Before anything moves: every stage piece this run would continue was run from this deck.
+void require_stages_of_this_deck(const FvDeck& d, const fs::path& out, int repeats) {
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t k = 0; k < d.stages.size(); ++k) {
+      const fs::path stage = repeat_directory(out, repeats, r) / fmt::format("stage_{:02d}", k + 1);
+      for (const fs::path& c : {stage / "checkpoint.h5", stage / "densify" / "checkpoint.h5"})
+        if (fs::exists(c)) require_restart_deck(d.pack.text, c.string());
+    }
+}
+
+// An earlier pipeline's summary would read as this run's while this one is incomplete: moved to
+// previous/ (complete stages stay and are continued).
+std::size_t set_aside_summaries(const fs::path& out, int repeats) {
+  std::size_t n = io::set_aside_earlier_run(out, is_summary_output, {}, "output.directory");
+  io::note_set_aside(n, out);
+  for (int r = 0; repeats > 1 && r < repeats; ++r) {
+    const fs::path dir = repeat_directory(out, repeats, r);
+    const std::size_t m = io::set_aside_earlier_run(dir, is_repeat_output, {}, "output.directory");
+    io::note_set_aside(m, dir);
+    n += m;
+  }
+  return n;
+}
+
 } // namespace
 
 FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
@@ -285,6 +327,8 @@ FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
   fs::create_directories(out, ec);
   if (ec)
     throw InputError("output.directory", "cannot create '" + out.string() + "': " + ec.message());
+  require_stages_of_this_deck(d, out, o.repeat);
+  const std::size_t set_aside = set_aside_summaries(out, o.repeat);
 
   FvResult res;
   nlohmann::json& j = res.results;
@@ -292,6 +336,7 @@ FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
   j["deck_file"] = d.pack.file;
   j["deck"] = d.pack.text;
   j["repeat"] = o.repeat;
+  j["earlier_run_files_set_aside"] = set_aside;
   j["fv_porosity"] = d.porosity == FvPorosity::Spheres ? "spheres" : "bulk";
   j["bed_height_rule"] = d.bed_height == BedHeightRule::MeanTop ? "mean_top" : "highest";
   j["sphere_clearance_m"] = d.sphere_clearance;
@@ -300,7 +345,7 @@ FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
   j["repeats"] = nlohmann::json::array();
   std::vector<std::vector<double>> fv_runs, fs_runs; // [repeat][stage]
   for (int r = 0; r < o.repeat; ++r) {
-    const fs::path dir = o.repeat == 1 ? out : out / fmt::format("repeat_{:02d}", r + 1);
+    const fs::path dir = repeat_directory(out, o.repeat, r);
     std::vector<StageMeasure> m;
     if (!run_stages(d, dir, r, o, m)) {
       j["complete"] = false;

@@ -197,9 +197,7 @@ PackResult run_pack(const PackDeck& deck, const PackRunOptions& options) {
                name == "final.xdmf" || name == "checkpoint.h5";
       },
       options.restart ? fs::path(*options.restart) : fs::path(), "output.directory");
-  if (set_aside > 0 && options.progress)
-    std::cerr << fmt::format("mixdem: note: {} files of an earlier run in {} moved to {}\n",
-                             set_aside, dir.string(), (dir / "previous").string());
+  if (options.progress) io::note_set_aside(set_aside, dir);
   std::optional<long> last_checkpoint;
 
   const long start_cycle = sim->cycle_count();

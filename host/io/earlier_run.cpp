@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 namespace mixdem::io {
@@ -57,6 +58,12 @@ std::size_t set_aside_earlier_run(const fs::path& dir,
                                         f.string(), previous.string(), ec.message()));
   }
   return earlier.size();
+}
+
+void note_set_aside(std::size_t count, const fs::path& dir) {
+  if (count == 0) return;
+  std::fprintf(stderr, "mixdem: note: %zu files of an earlier run in %s moved to %s\n", count,
+               dir.string().c_str(), (dir / "previous").string().c_str());
 }
 
 } // namespace mixdem::io

@@ -18,4 +18,7 @@ std::size_t set_aside_earlier_run(const std::filesystem::path& dir,
                                   const std::function<bool(const std::string&)>& is_output,
                                   const std::filesystem::path& keep, const std::string& key);
 
+// Says on stderr that `count` (> 0) files were moved to `dir`/previous/; nothing when 0.
+void note_set_aside(std::size_t count, const std::filesystem::path& dir);
+
 } // namespace mixdem::io

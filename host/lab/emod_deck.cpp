@@ -2,6 +2,7 @@
 
 #include "host/contact/law_reader.hpp"
 #include "host/dem/pack_deck.hpp"
+#include "host/lab/lab_temperature.hpp"
 #include "host/lab/strength_deck.hpp"
 #include "math/error.hpp"
 #include "mixdesign/text_file.hpp"
@@ -28,7 +29,7 @@ std::string beside_deck(const std::string& deck_file, const std::string& path) {
 
 MasticAtTemperature read_mastic(const io::DeckTable& t) {
   MasticAtTemperature m;
-  m.temperature_k = t.quantity("temperature", Dim::Temperature);
+  m.temperature_k = lab_temperature(t);
   const contact::ContactLawSpec spec = contact::read_contact_law(t);
   if (std::string(spec.info->name) != "burgers")
     throw t.error("law", fmt::format("the mastic is a Burger's contact: law = \"burgers\", got "
@@ -48,6 +49,8 @@ EmodDeck load_emod_deck(const std::string& path) {
   EmodSpec& e = d.emod;
   const io::DeckTable t = root.table("emod");
   if (t.has("frequencies")) e.frequencies_hz = t.quantities("frequencies", Dim::Frequency);
+  if (e.frequencies_hz.empty())
+    throw t.error("frequencies", "give at least one frequency, e.g. [\"10 Hz\"]");
   for (double f : e.frequencies_hz)
     if (!(f > 0.0 && f <= 1000.0))
       throw t.error("frequencies", fmt::format("must lie in (0, 1000] Hz, got {:g} Hz", f));
@@ -104,6 +107,7 @@ EmodDeck load_emod_deck(const std::string& path) {
     const std::string file = beside_deck(path, t.string("parameters"));
     if (!std::filesystem::is_regular_file(file))
       throw t.error("parameters", fmt::format("cannot read '{}'", file));
+    e.parameters_file = file;
     const io::DeckTable other = io::parse_deck(mix::read_text_file(file), file);
     for (const io::DeckTable& m : other.table("emod").tables("temperature")) {
       const MasticAtTemperature read = read_mastic(m);

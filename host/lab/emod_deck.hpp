@@ -41,6 +41,8 @@ struct EmodSpec {
   // `mixdem emod calibrate`'s measurements (temperature_f, frequency_hz, e_star_mpa,
   // phase_angle_deg), relative to the deck's folder; "" when the deck names none.
   std::string calibration_data;
+  // [emod] parameters, relative to the deck's folder; "" when the deck names none.
+  std::string parameters_file;
 };
 
 struct EmodDeck {

@@ -7,6 +7,7 @@
 #include "host/lab/loading_model.hpp"
 #include "host/lab/results_table.hpp"
 #include "host/lab/specimen_run.hpp"
+#include "host/lab/test_fingerprint.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
 
@@ -292,6 +293,13 @@ std::string csv_text(const nlohmann::json& results) {
   return t;
 }
 
+// What `mixdem emod` writes in its folder: the results table, each condition's history and
+// hysteresis loop, the master curve.
+bool is_emod_output(const std::string& f) {
+  return f == "results.json" || f == "results.csv" || f.rfind("history_", 0) == 0 ||
+         f.rfind("hysteresis_", 0) == 0 || f.rfind("master_curve", 0) == 0;
+}
+
 } // namespace
 
 EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
@@ -309,7 +317,8 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
   const fs::path dir = specimen_output_directory(deck.specimen, {options.output_directory});
   const TestSpecimen made = test_specimen(deck.specimen, dir);
 
-  ResultsTable table(dir, deck.specimen, made.checkpoint, csv_text);
+  ResultsTable table(dir, deck.specimen, made.checkpoint, csv_text, {"emod", is_emod_output},
+                     test_fingerprint(deck.specimen.text, deck.emod.parameters_file));
   std::string report;
   for (const EmodCondition& c : conditions) {
     if (table.has(fahrenheit(c.temperature_k), "frequency_hz", c.frequency_hz)) {

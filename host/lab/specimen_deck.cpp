@@ -90,7 +90,9 @@ SpecimenDeck read_specimen_deck(const io::DeckTable& root, const std::string& fi
   s.side_material = dem::material_index(t, "side_material", d.model.materials);
   s.generation_solid_fraction =
       t.number_or("generation_solid_fraction", s.generation_solid_fraction);
-  require_range(t, "generation_solid_fraction", s.generation_solid_fraction, 0.0, 0.4, "");
+  // Below 1 % the loose column is 40 times the specimen's height or more: a compaction that never
+  // ends rather than a looser start.
+  require_range(t, "generation_solid_fraction", s.generation_solid_fraction, 0.01, 0.4, "");
   s.compaction_cycles = positive_count(t, "compaction_cycles", s.compaction_cycles);
   s.settle_cycles = positive_count(t, "settle_cycles", s.settle_cycles);
   s.check_interval = positive_count(t, "check_interval", s.check_interval);

@@ -3,6 +3,7 @@
 #include "host/dem/clump_deck.hpp"
 #include "host/dem/snapshot.hpp"
 #include "host/io/atomic_file.hpp"
+#include "host/io/earlier_run.hpp"
 #include "host/lab/specimen_fingerprint.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
@@ -83,6 +84,11 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// What `mixdem specimen` writes in its folder.
+bool is_specimen_output(const std::string& f) {
+  return f == "results.json" || f == "checkpoint.h5" || f == "final.h5" || f == "final.xdmf";
+}
+
 } // namespace
 
 PolygonPrism specimen_prism(const SpecimenSpec& s) {
@@ -147,6 +153,14 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   const double coarse = dem::solid_volume(model, particles);
 
   dem::Simulation sim(model, particles);
+
+  // The deck holds up: an earlier specimen in the folder goes to previous/ before the
+  // compaction, so that a fault or an unreached target leaves none of its files here.
+  namespace fs = std::filesystem;
+  const fs::path dir = specimen_output_directory(deck, options);
+  const std::size_t set_aside =
+      io::set_aside_earlier_run(dir, is_specimen_output, {}, "output.directory");
+  io::note_set_aside(set_aside, dir);
   const double speed =
       (column - s.height) / (static_cast<double>(s.compaction_cycles) * sim.time_step());
   AirVoids a;
@@ -177,8 +191,6 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
                                  100.0 * s.target_air_voids));
   const double run_s = seconds_since(start);
 
-  namespace fs = std::filesystem;
-  const fs::path dir = specimen_output_directory(deck, options);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec)
@@ -199,6 +211,7 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   j["deck"] = deck.text;
   j["title"] = deck.title;
   j["specimen_fingerprint"] = specimen_fingerprint(deck.text);
+  j["earlier_run_files_set_aside"] = set_aside; // moved to previous/ before the compaction
   j["diameter_m"] = s.diameter;
   j["side_walls"] = s.sides;
   j["cross_section_m2"] = prism.area();

@@ -3,6 +3,7 @@
 #include "host/contact/law_reader.hpp"
 #include "host/dem/pack_deck.hpp"
 #include "host/lab/fahrenheit.hpp"
+#include "host/lab/lab_temperature.hpp"
 #include "math/error.hpp"
 #include "mixdesign/text_file.hpp"
 
@@ -19,7 +20,7 @@ using Dim = math::units::Dimension;
 
 MasticBond read_bond(const io::DeckTable& t) {
   MasticBond m;
-  m.temperature_k = t.quantity("temperature", Dim::Temperature);
+  m.temperature_k = lab_temperature(t);
   const contact::ContactLawSpec spec = contact::read_contact_law(t);
   if (std::string(spec.info->name) != "burgers_softening")
     throw t.error("law", fmt::format("the mastic bond of the strength test is "

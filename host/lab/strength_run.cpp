@@ -6,6 +6,7 @@
 #include "host/lab/loading_model.hpp"
 #include "host/lab/results_table.hpp"
 #include "host/lab/specimen_run.hpp"
+#include "host/lab/test_fingerprint.hpp"
 #include "math/error.hpp"
 #include "math/units.hpp"
 
@@ -261,6 +262,11 @@ std::string results_csv(const nlohmann::json& results) {
   return t;
 }
 
+// What `mixdem strength` writes in its folder: the results table and each condition's curve.
+bool is_strength_output(const std::string& f) {
+  return f == "results.json" || f == "results.csv" || f.rfind("curve_", 0) == 0;
+}
+
 } // namespace
 
 StrengthRun run_strength(const StrengthDeck& deck, const StrengthRunOptions& options) {
@@ -276,7 +282,8 @@ StrengthRun run_strength(const StrengthDeck& deck, const StrengthRunOptions& opt
   namespace fs = std::filesystem;
   const fs::path dir = specimen_output_directory(deck.specimen, {options.output_directory});
   const TestSpecimen made = test_specimen(deck.specimen, dir);
-  ResultsTable table(dir, deck.specimen, made.checkpoint, results_csv);
+  ResultsTable table(dir, deck.specimen, made.checkpoint, results_csv,
+                     {"strength", is_strength_output}, test_fingerprint(deck.specimen.text, ""));
   std::string report;
   for (const StrengthCondition& c : conditions) {
     if (table.has(fahrenheit(c.temperature_k), "rate_mm_min", c.rate_mm_min)) {

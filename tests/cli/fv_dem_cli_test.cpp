@@ -202,6 +202,34 @@ TEST(FvDemCli, ResumesFromTheLastCompleteStage) {
   const auto refused = run_mixdem("fv-dem " + changed + " --output " + t.out + " --quiet");
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("material"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(t.out + "/fv_table.toml"), table); // refused before anything moved
+  EXPECT_FALSE(fs::exists(t.out + "/previous"));
+}
+
+// A run that stops before it completes leaves no earlier pipeline's summary beside its stages
+// (it is in previous/), and makes a stage input no checkpoint continues from again.
+TEST(FvDemCli, AnIncompleteRunLeavesNoEarlierSummary) {
+  TempDir dir("fv_dem_stale");
+  const std::string out = dir.path() + "/out";
+  fs::create_directories(out + "/stage_01");
+  const char* summary[] = {"fv_dem.json", "fv_table.toml", "fv_table.csv", "fs.csv",
+                           "stages.csv",  "stages.json",   "fv_fs.svg",    "porosity.png"};
+  for (const char* f : summary)
+    dir.write(std::string("out/") + f, "earlier");
+  dir.write("out/stage_01/input.csv", "x,y,z,d\n"); // no balls: a stale input of another deck
+  const std::string deck =
+      dir.write("stopped.toml", replaced(tiny_deck(), "check_interval = 100",
+                                         "check_interval = 100\nmax_wall_time = \"1 ms\""));
+  const auto r = run_mixdem("fv-dem " + deck + " --output " + out + " --quiet --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = parse_json(r.out);
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["earlier_run_files_set_aside"], 8);
+  for (const char* f : summary) {
+    EXPECT_FALSE(fs::exists(out + "/" + f)) << f;
+    EXPECT_EQ(slurp(out + "/previous/" + f), "earlier") << f;
+  }
+  EXPECT_EQ(ball_lines(out + "/stage_01/input.csv").size(), 200u); // made again: counts[0]
 }
 
 // The table fv-dem wrote feeds vma through dem:<file>: eq. (5.12) with its values and the

@@ -74,6 +74,8 @@ TEST(SweepCli, FailingCaseIsRecordedAndARestartRunsOnlyWhatIsMissing) {
   const RunResult first = run_mixdem(args);
   ASSERT_EQ(first.status, 0) << first.err;
   EXPECT_NE(first.out.find("\"failed\": 6"), std::string::npos) << first.out;
+  EXPECT_NE(first.err.find("mixdem: warning: sweep: 6 of 12 cases failed"), std::string::npos)
+      << first.err;
   const auto rows = read_results(dir.file("out/results.csv"));
   ASSERT_EQ(rows.size(), 12u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -100,6 +102,22 @@ TEST(SweepCli, FailingCaseIsRecordedAndARestartRunsOnlyWhatIsMissing) {
   // --retry-failed runs the six failed cases again (and they fail again).
   const RunResult third = run_mixdem(args + " --retry-failed");
   EXPECT_NE(third.out.find("\"run\": 6"), std::string::npos) << third.out;
+}
+
+// No case gives results: the sweep fails as its cases did, the same with and without --json.
+TEST(SweepCli, ASweepWhoseEveryCaseFailsIsNotASuccess) {
+  TempDir dir("sweep_all_fail");
+  std::string text = example_sweep("design_gradation.toml");
+  text.replace(text.find("values = [3.5, 4.0]"), 19, "values = [30., 35.]");
+  const std::string deck = dir.write("sweep.toml", text);
+  for (const std::string json : {"", " --json"}) {
+    const RunResult r = run_mixdem("sweep '" + deck + "' --output '" + dir.file("out") +
+                                   "' --quiet --retry-failed" + json);
+    EXPECT_EQ(r.status, 2) << json << r.err; // every case refused its deck (exit 2)
+    EXPECT_NE(r.err.find("12 of 12 cases failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("volumetrics.air_voids"), std::string::npos) << r.err;
+    EXPECT_EQ(read_results(dir.file("out/results.csv")).size(), 12u); // the table is written
+  }
 }
 
 TEST(SweepCli, ChangedAxisValuesRerunTheirCases) {

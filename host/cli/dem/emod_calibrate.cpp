@@ -8,6 +8,7 @@
 #include "host/cli/output.hpp"
 #include "host/dem/kokkos_session.hpp"
 #include "host/io/atomic_file.hpp"
+#include "host/io/earlier_run.hpp"
 #include "host/lab/emod_calibration.hpp"
 #include "host/lab/emod_run.hpp"
 #include "host/lab/fahrenheit.hpp"
@@ -84,15 +85,30 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
   co.frequency_hz = o.calibration_hz;
   co.max_tests = o.max_tests;
   const std::filesystem::path dir = lab::specimen_output_directory(deck.specimen, {o.output});
+  const std::filesystem::path parameters = dir / "calibration.toml";
+  std::error_code ec;
+  if (!deck.emod.parameters_file.empty() &&
+      std::filesystem::equivalent(deck.emod.parameters_file, parameters, ec))
+    throw InputError("emod.parameters",
+                     fmt::format("'{}' is the file this calibration writes; copy it elsewhere or "
+                                 "choose another --output",
+                                 deck.emod.parameters_file));
   dem::ensure_kokkos_initialized();
   const lab::TestSpecimen made = lab::test_specimen(deck.specimen, dir);
+  // An earlier calibration's files would pass for this one's if it stops early.
+  io::note_set_aside(
+      io::set_aside_earlier_run(
+          dir,
+          [](const std::string& f) { return f == "calibration.toml" || f == "calibration.json"; },
+          {}, "output.directory"),
+      dir);
   const dem::Simulation& specimen = made.simulation;
   std::vector<lab::TemperatureCalibration> done;
   nlohmann::json j;
   j["deck_file"] = deck.specimen.file;
   j["calibration_data"] = data;
   j["calibration_frequency_hz"] = o.calibration_hz;
-  j["parameters_file"] = (dir / "calibration.toml").string();
+  j["parameters_file"] = parameters.string();
   j["temperatures"] = nlohmann::json::array();
   std::string text;
   for (std::size_t i = 0; i < temps.size(); ++i) {

@@ -1,0 +1,39 @@
+#include "host/cli/parse_error.hpp"
+
+#include <fmt/format.h>
+
+namespace mixdem::cli {
+
+namespace {
+
+// The names of the subcommands parsed so far, outermost first ("emod calibrate").
+std::string parsed_path(const CLI::App& app) {
+  std::string path;
+  const CLI::App* at = &app;
+  for (;;) {
+    const std::vector<const CLI::App*> sub =
+        at->get_subcommands([](const CLI::App* s) { return s->parsed(); });
+    if (sub.empty()) return path;
+    at = sub.front();
+    path += (path.empty() ? "" : " ") + at->get_name();
+  }
+}
+
+// CLI11 lists several extras or a validator's reasons on separate lines.
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+    s.pop_back();
+  for (char& c : s)
+    if (c == '\n') c = ';';
+  return s;
+}
+
+} // namespace
+
+std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e) {
+  const std::string path = parsed_path(app);
+  if (path.empty()) return fmt::format("{} (see mixdem --help)", one_line(e.what()));
+  return fmt::format("{}: {} (see mixdem {} --help)", path, one_line(e.what()), path);
+}
+
+} // namespace mixdem::cli
