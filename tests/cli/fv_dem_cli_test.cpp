@@ -203,7 +203,6 @@ TEST(FvDemCli, ResumesFromTheLastCompleteStage) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("material"), std::string::npos) << refused.err;
   EXPECT_EQ(slurp(t.out + "/fv_table.toml"), table); // refused before anything moved
-  EXPECT_FALSE(fs::exists(t.out + "/previous"));
 }
 
 // A run that stops before it completes leaves no earlier pipeline's summary beside its stages

@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,8 +32,7 @@ const std::string appendix_c = std::string(MIXDEM_SOURCE_DIR) + "/inputs/design/
 const std::string trial = "25=100,19=95,12.5=80,9.5=70,4.75=45,2.36=30,1.18=20,0.6=14,0.3=10,"
                           "0.15=7,0.075=5";
 
-// Exit 2, nothing on stdout, `message` in the first stderr line (CLI11's parse errors add a
-// usage hint below it).
+// Exit 2, nothing on stdout, `message` in the first stderr line.
 void expect_refused(const RunResult& r, const std::string& message, const std::string& args) {
   EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
   EXPECT_EQ(r.out, "") << args;
@@ -256,4 +257,73 @@ TEST(ReliabilityCli, CappedSphereCountIsAStatedWarning) {
   const int spheres = mixdem::test::parse_json(r.out)["spheres"].get<int>();
   EXPECT_LT(spheres, 100000);
   EXPECT_NE(r.err.find("the template has " + std::to_string(spheres)), std::string::npos) << r.err;
+}
+
+namespace {
+
+// The subcommands `mixdem <path> --help` lists: the names that start its "Subcommands:" lines.
+std::vector<std::string> subcommands_of(const std::string& path) {
+  const RunResult r = run_mixdem(path + " --help");
+  std::vector<std::string> names;
+  const std::string header = "Subcommands:\n";
+  const std::size_t at = r.out.find(header);
+  if (at == std::string::npos) return names;
+  std::istringstream in(r.out.substr(at + header.size()));
+  for (std::string line; std::getline(in, line);)
+    if (line.size() > 2 && line.compare(0, 2, "  ") == 0 && line[2] != ' ')
+      names.push_back(line.substr(2, line.find(' ', 2) - 2));
+    else if (!line.empty() && line[0] != ' ')
+      break;
+  return names;
+}
+
+} // namespace
+
+// CLI11's own parse errors take the project's one-line form for every subcommand (nested ones
+// included), with exit 2 and nothing on stdout, with and without --json.
+TEST(ReliabilityCli, ParseErrorsAreOneLineForEverySubcommand) {
+  std::vector<std::string> paths = subcommands_of("");
+  ASSERT_GE(paths.size(), 15u); // design ... sweep; a help layout change must not pass silently
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (const std::string& sub : subcommands_of(paths[i]))
+      paths.push_back(paths[i] + " " + sub);
+  EXPECT_NE(std::find(paths.begin(), paths.end(), "burgers fit"), paths.end());
+  for (const std::string& path : paths)
+    for (const char* json : {"", " --json"}) {
+      const RunResult r = run_mixdem(path + " --no-such-option" + json);
+      EXPECT_EQ(r.status, 2) << path << json << "\n" << r.err;
+      EXPECT_EQ(r.out, "") << path;
+      EXPECT_EQ(mixdem::test::occurrences(r.err, "\n"), 1u) << path << "\n" << r.err;
+      EXPECT_EQ(r.err.rfind("mixdem: error: " + path + ": ", 0), 0u) << r.err;
+      const std::string tail = "(see mixdem " + path + " --help)\n";
+      EXPECT_TRUE(r.err.size() > tail.size() &&
+                  r.err.compare(r.err.size() - tail.size(), tail.size(), tail) == 0)
+          << r.err;
+    }
+}
+
+TEST(ReliabilityCli, ParseErrorsNameTheOptionAndTheValue) {
+  const struct {
+    std::string args, line;
+  } cases[] = {
+      {"--no-such-option",
+       "mixdem: error: The following argument was not expected: --no-such-option (see mixdem "
+       "--help)\n"},
+      {"vma --passing",
+       "mixdem: error: vma: --passing: 1 required TEXT missing (see mixdem vma --help)\n"},
+      {"hirsch --vma x",
+       "mixdem: error: hirsch: Could not convert: --vma = x (see mixdem hirsch --help)\n"},
+      {"vma --passing " + trial + " --bogus --other",
+       "mixdem: error: vma: The following arguments were not expected: --other --bogus (see "
+       "mixdem vma --help)\n"},
+      {"clump make --resolution 1.5 --size 9.5mm",
+       "mixdem: error: clump make: Could not convert: --resolution = 1.5 (see mixdem clump make "
+       "--help)\n"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = run_mixdem(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.err, c.line) << c.args;
+  }
+  EXPECT_EQ(run_mixdem("design --help").status, 0); // help is not an error
 }
