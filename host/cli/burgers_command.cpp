@@ -104,11 +104,13 @@ nlohmann::json micro_json(const dem::BurgersLaw::Pair& p, double length, double 
 int run_fit(const FitOptions& o, const CliContext& ctx) {
   if (o.method != "seed" && o.method != "least-squares")
     throw InputError("--method", fmt::format("'{}' is not seed | least-squares", o.method));
-  if (!(o.calibration_hz > 0.0))
+  // The range of the lab tests' frequencies (emod, emod calibrate).
+  if (!(o.calibration_hz > 0.0 && o.calibration_hz <= 1000.0))
     throw InputError("--calibration-frequency",
-                     fmt::format("must be > 0, got {:g}", o.calibration_hz));
+                     fmt::format("must lie in (0, 1000] Hz, got {:g}", o.calibration_hz));
   for (double f : o.at)
-    if (!(f > 0.0)) throw InputError("--at", fmt::format("frequencies must be > 0, got {:g}", f));
+    if (!(f > 0.0 && f <= 1000.0))
+      throw InputError("--at", fmt::format("frequencies must lie in (0, 1000] Hz, got {:g}", f));
   if (o.poisson_given && o.contact_length.empty())
     throw InputError("--poisson", "applies to the micro parameters of eqs. (9.7a-d), which need "
                                   "--contact-length too");

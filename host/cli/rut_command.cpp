@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
 
 namespace mixdem::cli {
@@ -140,6 +141,11 @@ std::string curve_text(const RutDeck& d, const io::DeckTable& deck, const TestCu
 int run_rut(const RutOptions& o, const CliContext& ctx) {
   const io::DeckTable deck = io::load_deck(o.deck);
   const RutDeck d = read_rut_deck(deck);
+  const std::filesystem::path folder = std::filesystem::path(o.output).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError("--output", fmt::format("'{}' is not a folder, so the output stem '{}' "
+                                             "cannot be written",
+                                             folder.string(), o.output));
   const TestCurve c = run_lab_test(Model(d.parameters), d.test);
   if (!o.output.empty()) {
     write_plots(d, c, o.output);

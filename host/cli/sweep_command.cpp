@@ -49,7 +49,9 @@ int launcher_ranks() {
 }
 
 void check_options(const SweepCliOptions& o) {
-  if (o.jobs < 1) throw InputError("--jobs", fmt::format("must be >= 1, got {}", o.jobs));
+  // Each job is a child process: a typo's 100000 would fork that many at once.
+  if (o.jobs < 1 || o.jobs > 1024)
+    throw InputError("--jobs", fmt::format("must be between 1 and 1024, got {}", o.jobs));
   if (o.threads_per_rank < 0)
     throw InputError(
         "--threads-per-rank",

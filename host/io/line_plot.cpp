@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -196,6 +197,7 @@ void write_line_plot(const LinePlot& plot, const std::filesystem::path& stem) {
     std::string why = result.errors;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
       why.pop_back();
+    std::replace(why.begin(), why.end(), '\n', ' '); // errors are one line
     throw InputError(svg, "gnuplot failed to write the plot" +
                               (why.empty() ? std::string() : ": " + why));
   }

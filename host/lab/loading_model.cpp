@@ -1,5 +1,6 @@
 #include "host/lab/loading_model.hpp"
 
+#include "host/io/output_folder.hpp"
 #include "host/lab/specimen_fingerprint.hpp"
 #include "host/lab/specimen_run.hpp"
 #include "math/error.hpp"
@@ -65,6 +66,7 @@ void require_same_specimen(const std::filesystem::path& specimen_dir, const Spec
 } // namespace
 
 TestSpecimen test_specimen(const SpecimenDeck& deck, const std::filesystem::path& dir) {
+  io::require_output_folder(dir, "output.directory");
   const std::filesystem::path folder = dir / "specimen";
   if (std::filesystem::exists(folder / "results.json"))
     require_same_specimen(folder, deck);

@@ -4,6 +4,7 @@
 #include "host/dem/snapshot.hpp"
 #include "host/io/atomic_file.hpp"
 #include "host/io/earlier_run.hpp"
+#include "host/io/output_folder.hpp"
 #include "host/lab/specimen_fingerprint.hpp"
 #include "math/error.hpp"
 #include "mixdem_version.hpp"
@@ -127,6 +128,7 @@ std::filesystem::path specimen_output_directory(const SpecimenDeck& deck,
 SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& options) {
   const Clock::time_point start = Clock::now();
   const SpecimenSpec& s = deck.specimen;
+  io::require_output_folder(specimen_output_directory(deck, options), "output.directory");
   const PolygonPrism prism = specimen_prism(s);
   const double ratio =
       mastic_to_coarse_ratio(s.passing_cutoff, s.effective_binder, s.target_air_voids);

@@ -327,3 +327,30 @@ TEST(ReliabilityCli, ParseErrorsNameTheOptionAndTheValue) {
   }
   EXPECT_EQ(run_mixdem("design --help").status, 0); // help is not an error
 }
+
+// Values of the newer commands' options out of their domain, and output stems whose folder is
+// missing: refused before anything runs, on one line.
+TEST(ReliabilityCli, NewerCommandsBoundTheirOptions) {
+  TempDir dir("rel_newer");
+  const std::string t93 = in("inputs/mastercurve/table_9_3_estar.csv");
+  const std::string sweep = in("inputs/sweeps/design_gradation.toml");
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"burgers fit " + t93 + " --temperature 70F --at 1e300",
+       "--at: frequencies must lie in (0, 1000] Hz, got 1e+300"},
+      {"burgers fit " + t93 + " --temperature 70F --calibration-frequency 1e300",
+       "--calibration-frequency: must lie in (0, 1000] Hz"},
+      {"sweep " + sweep + " --output " + dir.file("s") + " --jobs 100000",
+       "--jobs: must be between 1 and 1024, got 100000"},
+      {"rut " + in("inputs/rutting/g1.toml") + " -o " + dir.file("none/g1"),
+       "--output: '" + dir.file("none") + "' is not a folder"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = run_mixdem(c.args);
+    expect_refused(r, c.message, c.args);
+    EXPECT_EQ(mixdem::test::occurrences(r.err, "\n"), 1u) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.file("s")));
+  EXPECT_FALSE(fs::exists(dir.file("none")));
+}

@@ -122,3 +122,22 @@ TEST(LabBadInput, CommandsExitTwoWithAndWithoutJson) {
       EXPECT_FALSE(std::filesystem::exists(out)) << args;
     }
 }
+
+// An output folder that cannot be one is refused before the specimen is made.
+TEST(LabBadInput, AnOutputFolderThatIsAFileIsRefusedFirst) {
+  test::TempDir dir("lab_bad_output");
+  const std::string deck = test::write_deck(dir, test::tiny_deck_text());
+  const std::string strength = dir.write("strength.toml", test::tiny_deck_text("strength_tiny"));
+  const std::string file = dir.write("afile", "the user's");
+  for (const std::string& args : {"specimen '" + deck + "' --output '" + file + "'",
+                                  "emod '" + deck + "' --output '" + file + "'",
+                                  "emod calibrate '" + deck + "' --output '" + file + "/sub'",
+                                  "strength '" + strength + "' --output '" + file + "'"}) {
+    const test::RunResult r = test::run_mixdem(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("output.directory: '" + file + "' cannot hold the output folder"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(test::slurp(file), "the user's");
+  }
+}

@@ -10,7 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 using namespace mixdem;
 namespace fs = std::filesystem;
@@ -106,6 +109,20 @@ TEST(LabOutputFolder, StrengthSetsAsideAnotherTestsTableSlow) {
   EXPECT_EQ(j["earlier_run_files_set_aside"], 3);
   expect_set_aside(out, {"results.csv", "curve_old.csv"});
   EXPECT_NE(test::slurp(out + "/previous/results.json").find("\"emod\""), std::string::npos);
+  // The row is this run's: its peak is the largest stress of the curve it wrote, at the strain
+  // of that sample (the CSV's 9 significant digits bound the comparison).
+  std::istringstream curve(test::slurp(out + "/curve_130F_100mm_min.csv"));
+  std::string line;
+  std::getline(curve, line);
+  double peak = -1e300, strain_at_peak = 0.0;
+  while (std::getline(curve, line)) {
+    double t, strain, stress;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &strain, &stress), 3) << line;
+    if (stress > peak) peak = stress, strain_at_peak = strain;
+  }
+  EXPECT_NEAR(j["results"][0]["peak_stress_kpa"].get<double>(), peak, 1e-8 * std::fabs(peak));
+  EXPECT_NEAR(j["results"][0]["strain_at_peak"].get<double>(), strain_at_peak,
+              1e-8 * strain_at_peak);
 }
 
 TEST(LabOutputFolder, CalibrateRefusesToWriteOverItsParametersFile) {

@@ -108,7 +108,7 @@ TEST(SweepCli, FailingCaseIsRecordedAndARestartRunsOnlyWhatIsMissing) {
 TEST(SweepCli, ASweepWhoseEveryCaseFailsIsNotASuccess) {
   TempDir dir("sweep_all_fail");
   std::string text = example_sweep("design_gradation.toml");
-  text.replace(text.find("values = [3.5, 4.0]"), 19, "values = [30., 35.]");
+  text.replace(text.find("values = [3.5, 4.0]"), 19, "values = [30.0, 35.0]");
   const std::string deck = dir.write("sweep.toml", text);
   for (const std::string json : {"", " --json"}) {
     const RunResult r = run_mixdem("sweep '" + deck + "' --output '" + dir.file("out") +
