@@ -155,9 +155,13 @@ TEST(LabOutputFolder, CalibrateSetsAsideAnEarlierCalibrationSlow) {
   test::TempDir dir("lab_folder_calibrate");
   const std::string out = dir.file("out");
   plant(out, {"calibration.toml", "calibration.json"});
+  // One virtual test at the 1 Hz point (Table 9-3 has 25, 1 and 0.1 Hz; 25 Hz fits no Burger's
+  // body), time-scaled by 100 so that it takes 1e5 steps: what is checked is the folder.
+  const std::string fast =
+      test::regex_replaced(emod_deck_text, "time_scale = 10", "time_scale = 100");
   const test::RunResult r =
-      test::run_mixdem("emod calibrate '" + test::write_deck(dir, emod_deck_text) + "' --output '" +
-                       out + "' --temperature 70F --calibration-frequency 10 --max-tests 1");
+      test::run_mixdem("emod calibrate '" + test::write_deck(dir, fast) + "' --output '" + out +
+                       "' --temperature 70F --max-tests 1");
   ASSERT_EQ(r.status, 0) << r.err;
   expect_set_aside(out, {"calibration.toml", "calibration.json"});
   EXPECT_NE(test::slurp(out + "/calibration.toml").find("[[emod.temperature]]"), std::string::npos);
