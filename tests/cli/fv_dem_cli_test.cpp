@@ -95,6 +95,20 @@ TEST(FvDemCli, StageFvIsEquation512OnTheBedsOwnPorosities) {
               stage["bed_height_highest_mm"].get<double>()); // mean top <= highest top
     EXPECT_GT(stage["mean_contact_force_n"].get<double>(), 0.0);
   }
+  // The added solid volumes from the beds' own particle files (x,y,z,d in metres): the second
+  // stage adds the difference of the two beds (1e-9: the files' decimal digits).
+  const auto solid_of = [](const std::string& csv) {
+    double v = 0.0;
+    for (const std::string& line : ball_lines(csv)) {
+      const double d = std::stod(line.substr(line.rfind(',') + 1));
+      v += 3.141592653589793 / 6.0 * d * d * d;
+    }
+    return v;
+  };
+  const double bed1 = solid_of(t.out + "/stage_01/particles.csv");
+  const double bed2 = solid_of(t.out + "/stage_02/particles.csv");
+  EXPECT_NEAR(va1, bed1, 1e-9 * bed1);
+  EXPECT_NEAR(va2, bed2 - bed1, 1e-9 * bed2);
   // Eq. (5.19): the basic model against V_0 = 0, the second stage against the first.
   const double v1 = s[0]["total_volume_m3"], v2 = s[1]["total_volume_m3"];
   EXPECT_NEAR(s[0]["fs"].get<double>(), v1 / va1, 1e-9);
