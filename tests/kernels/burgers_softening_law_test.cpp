@@ -116,5 +116,24 @@ TEST(BurgersSofteningLaw, BelowTheStrengthItIsTheBurgersLaw) {
   EXPECT_EQ(s1.plastic_displacement, 0.0);
 }
 
+// The stiffness the law reports (which contact-based density scaling sums per ball) is the
+// step's tangent in both directions, 1 / C_n + 1 / C_s, with the compliance of eq. (4.37) over A:
+// C = 1 / K_m + dt / (2 C_m) + dt / (2 C_k + K_k dt).
+TEST(BurgersSofteningLaw, ReportedStiffnessIsTheStepsTangentInBothDirections) {
+  Law::Pair p = pair();
+  p.normal.kelvin_stiffness = 3e5, p.normal.kelvin_viscosity = 50.0;
+  p.shear.kelvin_stiffness = 2e5, p.shear.kelvin_viscosity = 40.0;
+  p.shear.maxwell_stiffness = 0.5 * km;
+  SingleContact c = contact();
+  const auto tangent = [&](const BurgersElement& e) {
+    return 1.0 / (1.0 / e.maxwell_stiffness + c.dt / (2.0 * e.maxwell_viscosity) +
+                  c.dt / (2.0 * e.kelvin_viscosity + e.kelvin_stiffness * c.dt));
+  };
+  Law::State s;
+  const ContactForce f = Law::update(s, c.step(1e-9, 0.5e-9), p);
+  ASSERT_LT(math::norm(f.force), p.tensile_strength); // below the strength: no return
+  EXPECT_NEAR(f.stiffness / (tangent(p.normal) + tangent(p.shear)), 1.0, 1e-12);
+}
+
 } // namespace
 } // namespace mixdem::dem
