@@ -19,21 +19,12 @@ std::string parsed_path(const CLI::App& app) {
   }
 }
 
-// CLI11 lists several extras or a validator's reasons on separate lines.
-std::string one_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-    s.pop_back();
-  for (char& c : s)
-    if (c == '\n') c = ';';
-  return s;
-}
-
 } // namespace
 
 std::string parse_error_line(const CLI::App& app, const CLI::ParseError& e) {
   const std::string path = parsed_path(app);
-  if (path.empty()) return fmt::format("{} (see mixdem --help)", one_line(e.what()));
-  return fmt::format("{}: {} (see mixdem {} --help)", path, one_line(e.what()), path);
+  if (path.empty()) return fmt::format("{} (see mixdem --help)", e.what());
+  return fmt::format("{}: {} (see mixdem {} --help)", path, e.what(), path);
 }
 
 } // namespace mixdem::cli
