@@ -1,5 +1,5 @@
 // The angularity packing study's cost (inputs/dem/packing_angularity.toml), per run and where it
-// goes: one group's bed of 200 clumps (~2800 pebbles) through `run_pack` for a fixed 4000 cycles
+// goes: one group's bed of 100 clumps (~1400 pebbles) through `run_pack` for a fixed 4000 cycles
 // (the study's runs stop at the equilibrium criterion or their wall-clock cap; the figure of merit
 // gives their time from their cycle counts), split into setup (library, placement), cycling and
 // output (measurements, snapshots, checkpoint); and the union volume of one library clump in a

@@ -404,6 +404,11 @@ PackParticles make_pack_particles(const PackDeck& d) {
   PackParticles out;
   if (d.particles.file) {
     out.particles = read_particle_csv(*d.particles.file, d.ball_material);
+    if (!out.particles.clumps.empty())
+      throw InputError(*d.particles.file,
+                       "its clump column makes its balls pebbles of clumps, whose poses a "
+                       "particle file does not hold: start clumps from [clumps], or continue a "
+                       "clump bed with --restart from its checkpoint");
     require_distinct_centres(out.particles, *d.particles.file);
   } else if (!d.particles.fractions.empty()) {
     out.generated =

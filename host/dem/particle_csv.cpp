@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 
 namespace mixdem::dem {
 
@@ -48,15 +50,31 @@ std::vector<std::string_view> split(std::string_view line) {
   return out;
 }
 
+std::string lower(std::string_view s) {
+  std::string c(trim(s));
+  for (char& ch : c)
+    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return c;
+}
+
 bool is_header(const std::vector<std::string_view>& cells) {
   static const char* names[] = {"x", "y", "z", "d"};
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    std::string c(trim(cells[i]));
-    for (char& ch : c)
-      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (c.rfind(names[i], 0) != 0) return false; // "x", "x_m", "d [m]" all name the column
-  }
-  return true;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (lower(cells[i]).rfind(names[i], 0) != 0) return false; // "x", "x_m", "d [m]" all do
+  return cells.size() == 4 || lower(cells[4]) == "clump";
+}
+
+// The clump column: the id of the ball's clump, -1 for a free ball.
+std::int64_t parse_clump_id(std::string_view cell, const std::string& where) {
+  const std::string c(trim(cell));
+  char* end = nullptr;
+  errno = 0;
+  const long long id = std::strtoll(c.c_str(), &end, 10);
+  if (c.empty() || end != c.c_str() + c.size() || errno == ERANGE || id < -1)
+    throw InputError(where, fmt::format("column clump ('{}') is not a clump id (an integer >= 0, "
+                                        "or -1 for a free ball)",
+                                        c));
+  return id;
 }
 
 // Metres per unit of each header column: "x" and "x_m" are metres, "x_mm", "x [mm]", "x (in)"
@@ -83,20 +101,29 @@ ParticleSet parse_particle_csv(const std::string& text, const std::string& name,
   std::istringstream in(text);
   std::string raw;
   long line_no = 0;
-  bool first = true;
+  std::size_t columns = 0; // 4 (x,y,z,d) or 5 (x,y,z,d,clump), fixed by the first line
   std::array<double, 4> scale{1.0, 1.0, 1.0, 1.0};
+  std::unordered_map<std::int64_t, int> clump_of_id; // file's clump id -> index into p.clumps
   while (std::getline(in, raw)) {
     ++line_no;
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     const std::string where = name + " line " + std::to_string(line_no);
     const auto cells = split(line);
-    if (cells.size() != 4)
-      throw InputError(
-          where, fmt::format("expected 4 comma-separated values x,y,z,d, found {}", cells.size()));
-    const bool header = first && is_header(cells);
-    first = false;
-    if (header) {
+    const bool first = columns == 0;
+    if (first && (cells.size() == 4 || cells.size() == 5)) columns = cells.size();
+    if (cells.size() != (columns == 5 ? 5 : 4))
+      throw InputError(where, columns == 5 ? fmt::format("expected 5 comma-separated values "
+                                                         "x,y,z,d,clump, found {}",
+                                                         cells.size())
+                                           : fmt::format("expected 4 comma-separated values "
+                                                         "x,y,z,d, found {}",
+                                                         cells.size()));
+    if (first && columns == 5 && !is_header(cells) && is_header({cells.begin(), cells.end() - 1}))
+      throw InputError(where, fmt::format("the fifth column is '{}'; only 'clump' (the ball's "
+                                          "clump id) may follow x,y,z,d",
+                                          std::string(trim(cells[4]))));
+    if (first && is_header(cells)) {
       scale = header_scales(cells, where);
       continue;
     }
@@ -108,6 +135,13 @@ ParticleSet parse_particle_csv(const std::string& text, const std::string& name,
     if (!(v[3] > 0.0))
       throw InputError(where, fmt::format("diameter must be positive, got {:g} m", v[3]));
     p.add(static_cast<std::int64_t>(p.size() + 1), {v[0], v[1], v[2]}, 0.5 * v[3], material);
+    if (columns == 5) {
+      const std::int64_t id = parse_clump_id(cells[4], where);
+      if (id < 0) continue;
+      const auto [it, added] = clump_of_id.emplace(id, static_cast<int>(p.clumps.size()));
+      if (added) p.clumps.push_back({id, 0, {}, {}, {}, {}, 1.0, material});
+      p.clump.back() = it->second;
+    }
   }
   if (p.size() == 0) throw InputError(name, "no particles in the file");
   return p;
@@ -141,10 +175,20 @@ std::string particle_csv_text(const ParticleSet& particles, const std::string& c
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);)
     s += "# " + line + "\n";
-  s += "x,y,z,d\n";
+  bool pebbles = false;
+  for (std::size_t i = 0; i < particles.size() && !pebbles; ++i)
+    pebbles = is_pebble(particles, i);
+  s += pebbles ? "x,y,z,d,clump\n" : "x,y,z,d\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const math::Vec3& x = particles.position[i];
-    s += fmt::format("{},{},{},{}\n", x.x, x.y, x.z, 2.0 * particles.radius[i]);
+    s += fmt::format("{},{},{},{}", x.x, x.y, x.z, 2.0 * particles.radius[i]);
+    if (pebbles)
+      s += is_pebble(particles, i)
+               ? fmt::format(",{}\n",
+                             particles.clumps.at(static_cast<std::size_t>(particles.clump[i])).id)
+               : std::string(",-1\n");
+    else
+      s += "\n";
   }
   return s;
 }

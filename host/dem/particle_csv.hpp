@@ -3,6 +3,11 @@
 // (centre and diameter). A header line naming the columns is optional and may give a length unit
 // per column ("x_mm", "d [mm]", "x (in)"; none = metres); blank lines and lines starting with '#'
 // are skipped. Ids are the 1-based line order of the balls.
+// A fifth column `clump` (named in the header) gives each ball's clump id, -1 for a free ball:
+// balls with one id are the pebbles of one clump (ParticleSet::clump, and a ClumpBody with that
+// id and no pose in ParticleSet::clumps), which measurements count by their union. `pack` writes
+// it for clump beds. Such a set describes a bed to measure; it cannot start a run (a Simulation
+// places pebbles from clump poses, which the file does not hold).
 #include "host/dem/particle_set.hpp"
 
 #include <string>
@@ -19,7 +24,8 @@ ParticleSet read_particle_csv(const std::string& path, int material = 0);
 ParticleSet parse_particle_csv(const std::string& text, const std::string& name, int material = 0);
 
 // Optional '#' comment lines (provenance: version, deck), the header and one line per ball at
-// shortest round-trip precision; written atomically.
+// shortest round-trip precision, with the clump column when any ball is a pebble; written
+// atomically.
 std::string particle_csv_text(const ParticleSet& particles, const std::string& comment = "");
 void write_particle_csv(const std::string& path, const ParticleSet& particles,
                         const std::string& comment = "");

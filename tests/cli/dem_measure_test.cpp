@@ -44,6 +44,47 @@ TEST(DemMeasureCli, TextTableAndRandomSpheres) {
   EXPECT_NE(r.out.find("mean porosity"), std::string::npos) << r.out;
 }
 
+// Two pebbles of radius r = 1 cm, 1 cm apart, of one clump, wholly inside a sphere of 5 cm:
+// their union, 2 V - V_lens with V_lens = pi (4r + d)(2r - d)^2 / 12 (the lens of two equal
+// spheres); as free balls (no clump column) the sum 2 V. The union carries the pebble-union
+// quadrature's error, below 2e-4 of the cluster's volume (host/dem/pebble_union.hpp); the free
+// balls' lenses are exact.
+TEST(DemMeasureCli, ClumpColumnCountsPebblesByTheirUnion) {
+  TempDir dir("measure_clump");
+  const double pi = std::acos(-1.0), r = 0.01, d = 0.01, R = 0.05;
+  const double ball = 4.0 / 3.0 * pi * r * r * r,
+               lens = pi * (4 * r + d) * std::pow(2 * r - d, 2) / 12;
+  const std::string pebbles = "0,0,0,0.02,4\n0.01,0,0,0.02,4\n";
+  const std::string clump =
+      dir.write("clump.csv", "x,y,z,d,clump\n" + pebbles + "0.03,0,0,0.01,-1\n");
+  const std::string free = dir.write("free.csv", "x,y,z,d\n0,0,0,0.02\n0.01,0,0,0.02\n");
+  auto r1 = run_mixdem("measure --particles " + clump + " --sphere 0.005,0,0,0.05 --json");
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  auto j = parse_json(r1.out);
+  const double small = 4.0 / 3.0 * pi * 0.005 * 0.005 * 0.005; // the free ball, inside too
+  EXPECT_NEAR(j["spheres"][0]["solid_volume_m3"].get<double>(), 2 * ball - lens + small,
+              2e-4 * (2 * ball - lens));
+  EXPECT_EQ(j["clumps"], 1);
+  EXPECT_EQ(j["spheres"][0]["clumps_touching"], 1);
+  EXPECT_EQ(j["spheres"][0]["balls_inside"], 3);
+  const auto r2 = run_mixdem("measure --particles " + free + " --sphere 0.005,0,0,0.05 --json");
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  j = parse_json(r2.out);
+  EXPECT_NEAR(j["spheres"][0]["solid_volume_m3"].get<double>(), 2 * ball, 1e-12 * ball);
+  EXPECT_EQ(j["clumps"], 0);
+  EXPECT_NEAR(j["porosity"][0].get<double>(), 1.0 - 2 * ball / (4.0 / 3.0 * pi * R * R * R), 1e-12);
+  const auto text = run_mixdem("measure --particles " + clump + " --sphere 0.005,0,0,0.05");
+  EXPECT_NE(text.out.find("3 balls (1 clumps, counted by their pebbles' union)"), std::string::npos)
+      << text.out;
+  const auto bad =
+      run_mixdem("measure --particles " + dir.write("bad.csv", "x,y,z,d,clump\n0,0,0,1,x\n") +
+                 " --sphere 0,0,0,1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("bad.csv line 2: column clump ('x') is not a clump id"), std::string::npos)
+      << bad.err;
+  EXPECT_TRUE(bad.out.empty());
+}
+
 TEST(DemMeasureCli, BadInputExitsTwoNamingTheProblem) {
   TempDir dir("measure_bad");
   const std::string bad = dir.write("bad.csv", "x,y,z,d\n0,0,0,0.02\n0,0,zz,0.01\n");

@@ -1,5 +1,7 @@
 // Packing decks with a [clumps] population (host/dem/clump_deck.hpp, angularity_study.cpp).
+#include "host/dem/measurement.hpp"
 #include "host/dem/pack_run.hpp"
+#include "host/dem/particle_csv.hpp"
 #include "host/io/hdf5_file.hpp"
 #include "tests/mixdesign/input_error_message.hpp"
 
@@ -36,7 +38,7 @@ std::string deck_with(const std::string& from, const std::string& to) {
 } // namespace
 
 // The study deck: the library's 15 templates become engine shapes with their union volumes; the
-// gradation is 200 clumps of 9.5 mm, three seeds per group.
+// gradation is 100 clumps of 9.5 mm, three seeds per group.
 TEST(ClumpDeck, AngularityDeckLoadsTheLibrary) {
   const PackDeck d = load_pack_deck(kDeck);
   ASSERT_TRUE(d.clumps);
@@ -48,12 +50,12 @@ TEST(ClumpDeck, AngularityDeckLoadsTheLibrary) {
     EXPECT_GT(s.volume, 0.0);
   }
   ASSERT_EQ(d.clumps->population.sizes.size(), 1u);
-  EXPECT_EQ(d.clumps->population.sizes[0].count, 200);
+  EXPECT_EQ(d.clumps->population.sizes[0].count, 100);
   EXPECT_EQ(d.clumps->study_seeds, (std::vector<std::uint64_t>{11, 12, 13}));
   // Box at least 8 particle sizes wide (issue #27's study).
   EXPECT_GE(d.box.size.x, 8 * d.clumps->population.sizes[0].size - 1e-12);
   EXPECT_EQ(d.measure.random_count, 5);
-  EXPECT_DOUBLE_EQ(d.measure.random_margin, 0.005);
+  EXPECT_DOUBLE_EQ(d.measure.random_margin, 0.003);
 }
 
 TEST(ClumpDeck, BadInputNamesTheKey) {
@@ -70,7 +72,7 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
         {"[11, 12, 13]", "[1.5]", "clumps.study_seeds"},
         {"each_group = true", "each_group = true\ngroup = \"450-525\"", "clumps.angularity"},
 
-        {"wall_margin = \"5 mm\"", "wall_margin = \"-1 mm\"", "measure.wall_margin"}})
+        {"wall_margin = \"3 mm\"", "wall_margin = \"-1 mm\"", "measure.wall_margin"}})
     EXPECT_NE(input_error_message([&] { parse_pack_deck(deck_with(from, to), kDeck); }).find(key),
               std::string::npos)
         << to;
@@ -95,7 +97,7 @@ TEST(ClumpDeck, BadInputNamesTheKey) {
 // outputs; snapshots hold the clump poses beside the pebbles, and the weight is the clumps' union
 // mass (not the pebbles' sum, which counts overlaps twice).
 TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
-  std::string text = deck_with("count = 200", "count = 6");
+  std::string text = deck_with("count = 100", "count = 6");
   for (const auto& [from, to] :
        {std::pair<std::string, std::string>{"max_cycles = 60000", "max_cycles = 200"},
         {"study_seeds = [11, 12, 13]", "study_seeds = [11, 12]"},
@@ -158,6 +160,15 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
   EXPECT_NEAR(j["weight_n"].get<double>() / (mass * 9.81), 1.0, 1e-12);
   // The census counts free balls only: a bed of clumps has none, not a count of zero.
   EXPECT_FALSE(j.contains("unbalanced_census"));
+  // particles.csv keeps the clump membership: `mixdem measure` of it finds the run's porosity.
+  const ParticleSet bed = read_particle_csv((first / "particles.csv").string());
+  EXPECT_EQ(bed.clumps.size(), 6u);
+  for (const auto& m : j["measurement_spheres"]) {
+    const auto c = m["centre"];
+    const MeasurementSphere sphere{{c[0].get<double>(), c[1].get<double>(), c[2].get<double>()},
+                                   m["radius"].get<double>()};
+    EXPECT_NEAR(measure_porosity(bed, sphere).porosity, m["porosity"].get<double>(), 1e-12);
+  }
   // A second start finds every run finished and only gathers them again.
   const PackResult again = run_pack(deck, o);
   EXPECT_NE(again.report.find("not run again"), std::string::npos);

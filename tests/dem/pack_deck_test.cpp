@@ -170,6 +170,7 @@ TEST(PackDeck, ImpossibleGenerationAndParticlesOutsideTheBox) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "outside.csv") << "x,y,z,d\n0.03,0.03,0.02,0.01\n0.059,0.03,0.02,0.01\n";
   std::ofstream(dir / "zero.csv") << "x,y,z,d\n0.03,0.03,0.02,0\n";
+  std::ofstream(dir / "pebbles.csv") << "x,y,z,d,clump\n0.03,0.03,0.02,0.01,0\n";
   // Settled on the floor: pressed into it by 0.2 % of its radius, which a bed file may hold.
   std::ofstream(dir / "settled.csv") << "x,y,z,d\n0.03,0.03,0.00499,0.01\n";
   const std::string with_file = regex_replaced(read(deck_path("packing_tiny.toml")),
@@ -186,6 +187,11 @@ TEST(PackDeck, ImpossibleGenerationAndParticlesOutsideTheBox) {
   EXPECT_NE(input_error_message([&] {
               make_pack_particles(deck_for("zero.csv"));
             }).find("zero.csv line 2: diameter must be positive"),
+            std::string::npos);
+  // A clump bed's particles.csv: pebbles without their clumps' poses cannot start a run.
+  EXPECT_NE(input_error_message([&] {
+              make_pack_particles(deck_for("pebbles.csv"));
+            }).find("pebbles.csv: its clump column makes its balls pebbles of clumps"),
             std::string::npos);
   EXPECT_NE(input_error_message([&] {
               make_pack_particles(deck_for("missing.csv"));

@@ -79,3 +79,37 @@ TEST(ParticleCsv, WriteThenReadIsBitIdentical) {
       EXPECT_EQ(q.position[i][a], p.position[i][a]);
   }
 }
+
+// The clump column: balls of one id are one clump's pebbles (in order of first appearance), -1
+// a free ball; pack's particles.csv of a clump bed reads back with its membership.
+TEST(ParticleCsv, ClumpColumnGivesMembership) {
+  const auto p =
+      parse_particle_csv("x,y,z,d,clump\n0,0,0,1,7\n1,0,0,1,-1\n0.5,0,0,1,7\n3,0,0,1,2\n", "k.csv");
+  ASSERT_EQ(p.size(), 4u);
+  ASSERT_EQ(p.clumps.size(), 2u);
+  EXPECT_EQ(p.clumps[0].id, 7);
+  EXPECT_EQ(p.clumps[1].id, 2);
+  EXPECT_EQ(p.clump, (std::vector<int>{0, -1, 0, 1}));
+  EXPECT_TRUE(parse_particle_csv("1,2,3,4\n", "b.csv").clumps.empty());
+
+  ParticleSet q = p;
+  const auto back = parse_particle_csv(particle_csv_text(q), "again.csv");
+  EXPECT_EQ(back.clump, p.clump);
+  EXPECT_EQ(back.clumps[1].id, 2);
+  EXPECT_EQ(particle_csv_text(parse_particle_csv("0,0,0,1\n", "f.csv")), "x,y,z,d\n0,0,0,1\n");
+}
+
+TEST(ParticleCsv, BadClumpColumnIsNamed) {
+  EXPECT_EQ(input_error_message(
+                [] { parse_particle_csv("x,y,z,d,clump\n0,0,0,1,1\n0,0,1,1\n", "k.csv"); }),
+            "k.csv line 3: expected 5 comma-separated values x,y,z,d,clump, found 4");
+  EXPECT_EQ(input_error_message([] { parse_particle_csv("x,y,z,d,clump\n0,0,0,1,a\n", "k.csv"); }),
+            "k.csv line 2: column clump ('a') is not a clump id (an integer >= 0, or -1 for a free "
+            "ball)");
+  EXPECT_EQ(input_error_message([] { parse_particle_csv("0,0,0,1,-2\n", "k.csv"); }),
+            "k.csv line 1: column clump ('-2') is not a clump id (an integer >= 0, or -1 for a "
+            "free ball)");
+  EXPECT_EQ(input_error_message([] { parse_particle_csv("x,y,z,d,id\n0,0,0,1,3\n", "k.csv"); }),
+            "k.csv line 1: the fifth column is 'id'; only 'clump' (the ball's clump id) may follow "
+            "x,y,z,d");
+}

@@ -1,5 +1,7 @@
 // `mixdem measure`: porosity of any particle configuration (ours or a peer code's CSV) in
-// measurement spheres, exactly as PFC's `measure` computes it (seed 5.3.1, Table 5-10).
+// measurement spheres, exactly as PFC's `measure` computes it (seed 5.3.1, Table 5-10). Balls of
+// one clump (the CSV's clump column, as `pack` writes it for clump beds) count by their union
+// inside the sphere, not their summed lenses (host/dem/pebble_union.hpp).
 #include "host/cli/commands_list.hpp"
 #include "host/cli/output.hpp"
 #include "host/dem/measurement.hpp"
@@ -64,7 +66,9 @@ Command register_measure(Subcommand app) {
                  "intersection volumes, as PFC's measure).\nExample: mixdem measure --particles "
                  "bed.csv --sphere 0.15,0.15,0.1,0.05 --json");
   auto opts = std::make_shared<MeasureOptions>();
-  sub.add_option("--particles", opts->particles, "Particle CSV: x,y,z,d in metres").required();
+  sub.add_option("--particles", opts->particles,
+                 "Particle CSV: x,y,z,d in metres, optionally a clump column (clump id, -1 free)")
+      .required();
   sub.add_option("--sphere", opts->spheres, "Measurement sphere x,y,z,r in metres (repeatable)");
   sub.add_option("--random", opts->random_count,
                  "Also measure N spheres at random positions inside the particles' extent");
@@ -89,11 +93,16 @@ Command register_measure(Subcommand app) {
             nlohmann::json j;
             j["particles"] = opts->particles;
             j["balls"] = p.size();
+            j["clumps"] = p.clumps.size();
             j["porosity"] = nlohmann::json::array();
             j["spheres"] = nlohmann::json::array();
-            std::string text = fmt::format("{}: {} balls\n{:>4} {:>30} {:>10} {:>10} {:>9} {:>9}\n",
-                                           opts->particles, p.size(), "#", "centre (m)",
-                                           "radius (m)", "porosity", "touching", "inside");
+            std::string text = fmt::format(
+                "{}: {} balls{}\n{:>4} {:>30} {:>10} {:>10} {:>9} {:>9} {:>9}\n", opts->particles,
+                p.size(),
+                p.clumps.empty()
+                    ? ""
+                    : fmt::format(" ({} clumps, counted by their pebbles' union)", p.clumps.size()),
+                "#", "centre (m)", "radius (m)", "porosity", "touching", "inside", "clumps");
             double sum = 0.0;
             for (std::size_t k = 0; k < spheres.size(); ++k) {
               const auto m = dem::measure_porosity(p, spheres[k]);
@@ -113,10 +122,12 @@ Command register_measure(Subcommand app) {
                                       {"porosity", m.porosity},
                                       {"solid_volume_m3", m.solid_volume},
                                       {"balls_touching", m.balls_touching},
-                                      {"balls_inside", m.balls_inside}});
-              text += fmt::format("{:>4} {:>30} {:>10.6g} {:>10.4f} {:>9} {:>9}\n", k + 1,
-                                  fmt::format("{:.6g}, {:.6g}, {:.6g}", c.x, c.y, c.z),
-                                  m.sphere.radius, m.porosity, m.balls_touching, m.balls_inside);
+                                      {"balls_inside", m.balls_inside},
+                                      {"clumps_touching", m.clumps_touching}});
+              text +=
+                  fmt::format("{:>4} {:>30} {:>10.6g} {:>10.4f} {:>9} {:>9} {:>9}\n", k + 1,
+                              fmt::format("{:.6g}, {:.6g}, {:.6g}", c.x, c.y, c.z), m.sphere.radius,
+                              m.porosity, m.balls_touching, m.balls_inside, m.clumps_touching);
               sum += m.porosity;
             }
             j["mean_porosity"] = sum / static_cast<double>(spheres.size());
