@@ -125,6 +125,7 @@ int run_make(const MakeOptions& o, const CliContext& ctx) {
                         {"view_iou", iou_json(r.view_iou)},
                         {"silhouette_weight", r.silhouette_weight},
                         {"angularity_target_reached", r.angularity_reached},
+                        {"angularity_refined", r.refined},
                         {"spheres", r.clump.pebbles.size()},
                         {"volume_m3", r.properties.volume},
                         {"hull_volume_m3", r.hull_volume},
@@ -142,7 +143,8 @@ int run_make(const MakeOptions& o, const CliContext& ctx) {
                        r.particle_angularity, r.particle_views[0].angularity,
                        r.particle_views[1].angularity, r.particle_views[2].angularity,
                        group < 0 ? "below 375" : shape::ai_groups[group].name);
-    out += fmt::format("  clump AI    {:.0f} (its own three projections)\n", r.clump_angularity);
+    out += fmt::format("  clump AI    {:.0f} (its own three projections{})\n", r.clump_angularity,
+                       r.refined ? "; pebbles placed by the angularity refinement" : "");
     out += fmt::format("  volume {:.4g} m^3, visual hull {:.4g} m^3, volume error {:.1f} % "
                        "(symmetric {:.1f} %)\n",
                        r.properties.volume, r.hull_volume, 100.0 * r.volume_error,
@@ -271,11 +273,14 @@ Command register_clump(Subcommand app) {
       "classes, AI = sum e N(e), area-weighted over the views. The clump fills the visual hull\n"
       "with greedy inscribed spheres that cover the most hull volume plus silhouette area times\n"
       "a weight, the smallest weight of 0, 0.25, ..., 32 that brings the clump's AI within\n"
-      "--ai-tolerance of the particle's (else the closest). The particle's intermediate extent\n"
+      "--ai-tolerance of the particle's (else the closest); a clump still out of it is then\n"
+      "improved by swapping pebbles for inscribed ones that lower the AI miss plus (1 - view\n"
+      "IoU) (angularity_refined). The particle's intermediate extent\n"
       "along the view axes is set to --size. JSON: angularity_index (the clump's own\n"
       "projections), particle_angularity_index (the input views), volume_error (relative to the\n"
       "visual hull), symmetric_volume_error (clump outside the hull plus hull not covered),\n"
-      "view_iou (front, side, top), silhouette_weight, angularity_target_reached, spheres.\n"
+      "view_iou (front, side, top), silhouette_weight, angularity_target_reached,\n"
+      "angularity_refined, spheres.\n"
       "Example: mixdem clump make --views front.png side.png top.png --spheres 14 --size 9.5mm "
       "-o x.toml --json");
   auto mo = std::make_shared<MakeOptions>();

@@ -1,5 +1,6 @@
 #include "host/shape/clump_maker.hpp"
 
+#include "host/shape/angularity_refine.hpp"
 #include "math/error.hpp"
 
 #include <algorithm>
@@ -81,8 +82,26 @@ ClumpReport make_clump(const ThreeViews& views, const MakeOptions& options) {
     }
     if (miss <= options.angularity_tolerance * report.particle_angularity) break;
   }
+  // Out of tolerance at every weight: the second placement (angularity_refine.hpp). A particle
+  // of AI 0 (a sphere) has no relative miss to lower.
+  const double tolerance = options.angularity_tolerance * report.particle_angularity;
+  if (options.keep_angularity && best > tolerance && report.particle_angularity > 0.0) {
+    const auto clump_ai = [](const std::vector<Pebble>& p) {
+      return particle_angularity(angularity_of(project_pebbles(p, 1.0)));
+    };
+    std::vector<Pebble> refined =
+        refine_for_angularity(hull, fill.pebbles, report.particle_angularity, clump_ai);
+    const std::array<ViewAngularity, 3> seen = angularity_of(project_pebbles(refined, 1.0));
+    const double miss = std::abs(particle_angularity(seen) - report.particle_angularity);
+    if (miss < best) {
+      best = miss;
+      fill.pebbles = std::move(refined);
+      report.clump_views = seen;
+      report.refined = true;
+    }
+  }
   report.clump_angularity = particle_angularity(report.clump_views);
-  report.angularity_reached = best <= options.angularity_tolerance * report.particle_angularity;
+  report.angularity_reached = best <= tolerance;
   // Scale from the particle's own extents (see the header), then turn into the principal frame.
   const double scale =
       options.sieve_size / std::max(std::min(e.x, e.y), std::min(std::max(e.x, e.y), e.z));

@@ -27,7 +27,9 @@ namespace mixdem::shape {
 // Keeping angularity: the fill (sphere_fill.hpp) is run with the silhouette weights of
 // `silhouette_weights` in turn, volume first; the first whose clump AI (the clump's own three
 // projections at the input's pixel size) is within `angularity_tolerance` of the particle's AI is
-// kept, else the one closest to it (angularity_reached = false).
+// kept, else the one closest to it. A clump still out of tolerance then gets the second
+// placement of angularity_refine.hpp, kept when it comes closer (refined = true);
+// angularity_reached is false when neither reaches the tolerance.
 inline const std::vector<double> silhouette_weights{0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0};
 
 struct MakeOptions {
@@ -50,7 +52,8 @@ struct ClumpReport {
   double particle_flat_elongated = 0.0;
   std::array<ViewAngularity, 3> clump_views{}; // projections of the clump on the same planes
   double clump_angularity = 0.0;
-  double silhouette_weight = 0.0; // of the fill kept
+  double silhouette_weight = 0.0; // of the fill kept (the start of the refinement, if refined)
+  bool refined = false;           // the second placement (angularity_refine.hpp) was kept
   bool angularity_reached = true; // clump AI within angularity_tolerance of the particle's
   double clump_flat_elongated = 0.0;
   double metres_per_pixel = 0.0;

@@ -1,5 +1,6 @@
 // The clump's size rule, its fidelity measures (symmetric volume error, IoU per view) and the fill
 // that keeps angularity, on silhouettes whose solids are known in closed form.
+#include "host/shape/angularity_refine.hpp"
 #include "host/shape/clump_fidelity.hpp"
 #include "host/shape/clump_maker.hpp"
 
@@ -100,26 +101,73 @@ TEST(ClumpFidelity, ViewIouOfACubeAgainstASphere) {
 }
 
 // Round to angular: a sphere, then cubes whose edges are rounded with radii 0.35, 0.2, 0.1 and 0
-// of the side. The particle's AI rises along the family, and the clump's (14 pebbles, its own
-// projections) must rise with it; each clump AI within 15 % of its particle's except the sphere's
-// (AI 0: 14 pebbles leave a bumpy outline, AI under 120; measured 24, 85, 215, 452, 520 against
-// 0, 100, 250, 430, 510).
+// of the side. The particle's AI rises along the family, and the clump's (11 and 14 pebbles, the
+// seed's range, its own projections) must rise with it; each clump AI within 15 % of its
+// particle's except the sphere's (AI 0: the pebbles leave a bumpy outline, AI under 120; measured
+// at 14: 24, 85, 215, 452, 520, at 11: 51, 91, 246, 383, 440, against 0, 100, 250, 430, 510).
 TEST(AngularityFill, RoundToAngularFamilyKeepsItsOrder) {
-  double particle = -1.0, clump = -1.0;
-  for (double f : {0.5, 0.35, 0.2, 0.1, 0.0}) {
-    const ClumpReport r = make_clump(box_views(80, 80, 80, 80 * f), sized(0.01, 14));
-    EXPECT_GT(r.particle_angularity, particle) << f;
-    EXPECT_GT(r.clump_angularity, clump) << f;
-    if (f < 0.5) {
-      EXPECT_TRUE(r.angularity_reached) << f;
-      EXPECT_LE(std::abs(r.clump_angularity - r.particle_angularity), 0.15 * r.particle_angularity)
-          << f;
-    } else {
-      EXPECT_LT(r.clump_angularity, 120.0);
+  for (int spheres : {11, 14}) {
+    double particle = -1.0, clump = -1.0;
+    for (double f : {0.5, 0.35, 0.2, 0.1, 0.0}) {
+      const ClumpReport r = make_clump(box_views(80, 80, 80, 80 * f), sized(0.01, spheres));
+      EXPECT_GT(r.particle_angularity, particle) << f;
+      EXPECT_GT(r.clump_angularity, clump) << spheres << " pebbles, corner radius " << f;
+      if (f < 0.5) {
+        EXPECT_TRUE(r.angularity_reached) << f;
+        EXPECT_LE(std::abs(r.clump_angularity - r.particle_angularity),
+                  0.15 * r.particle_angularity)
+            << f;
+      } else {
+        EXPECT_LT(r.clump_angularity, 120.0);
+      }
+      particle = r.particle_angularity;
+      clump = r.clump_angularity;
     }
-    particle = r.particle_angularity;
-    clump = r.clump_angularity;
   }
+}
+
+// Where no weight of the ladder reaches the cube's AI (510): 4 pebbles stay too round, 6 too
+// bumpy (measured 604, 18 % over). The second placement brings both within 15 % and says so.
+TEST(AngularityFill, SecondPlacementReachesWhatTheLadderMisses) {
+  for (int spheres : {4, 6}) {
+    const ClumpReport r = make_clump(box_views(80, 80, 80), sized(0.01, spheres));
+    EXPECT_TRUE(r.refined) << spheres;
+    EXPECT_TRUE(r.angularity_reached) << spheres;
+    EXPECT_LE(std::abs(r.clump_angularity - r.particle_angularity), 0.15 * r.particle_angularity)
+        << spheres;
+    EXPECT_EQ(r.clump.pebbles.size(), static_cast<std::size_t>(spheres));
+  }
+  // Within tolerance already: the ladder's fill is kept as it is.
+  EXPECT_FALSE(make_clump(box_views(80, 80, 80), sized(0.01, 14)).refined);
+}
+
+// The refinement on its own: from the volume-only 4-pebble fill of the cube (AI far below 510), it
+// lowers the AI miss, keeps the count, and every pebble stays inscribed in the hull (radius at
+// most the distance from its voxel centre to the outside less half a voxel, as the fill's).
+TEST(AngularityFill, RefinementMovesTowardTheTargetInsideTheHull) {
+  const ThreeViews views = box_views(80, 80, 80);
+  const VoxelGrid hull = voxel_hull(views, 24);
+  FillOptions f;
+  f.spheres = 4;
+  const std::vector<Pebble> start = fill_with_spheres(hull, f).pebbles;
+  const auto ai = [](const std::vector<Pebble>& p) {
+    const ThreeViews seen = project_pebbles(p, 1.0);
+    return particle_angularity(
+        {view_angularity(seen.front), view_angularity(seen.side), view_angularity(seen.top)});
+  };
+  const double target = 510.0;
+  const std::vector<Pebble> refined = refine_for_angularity(hull, start, target, ai);
+  ASSERT_EQ(refined.size(), start.size());
+  EXPECT_LT(std::abs(ai(refined) - target), 0.5 * std::abs(ai(start) - target));
+  const std::vector<double> d2 = squared_distance_to_outside(hull);
+  for (const Pebble& p : refined) {
+    const mixdem::math::Vec3 ijk = (p.centre - hull.origin) / hull.h;
+    const std::size_t n =
+        hull.index(static_cast<int>(ijk.x), static_cast<int>(ijk.y), static_cast<int>(ijk.z));
+    ASSERT_TRUE(hull.inside[n]);
+    EXPECT_LE(p.radius, (std::sqrt(d2[n]) - 0.5) * hull.h + 1e-9);
+  }
+  EXPECT_THROW(refine_for_angularity(hull, start, 0.0, ai), mixdem::InputError);
 }
 
 // The volume-only fill (keep_angularity off) rounds the cube off: its clump AI falls short of the
