@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace mixdem::shape {
 
@@ -80,10 +81,17 @@ refine_for_angularity(const VoxelGrid& hull, std::vector<Pebble> pebbles, double
   if (!(target > 0.0)) throw InputError("angularity", "the refinement needs a positive target AI");
   const std::array<HullView, 3> views{hull_view(hull, 0, 1), hull_view(hull, 1, 2),
                                       hull_view(hull, 2, 0)};
-  const auto objective = [&](const std::vector<Pebble>& p) {
+  const auto mean_iou = [&](const std::vector<Pebble>& p) {
     double iou = 0.0;
     for (const HullView& v : views)
       iou += view_overlap(hull, v, p) / 3.0;
+    return iou;
+  };
+  const double floor = mean_iou(pebbles) - refine_max_iou_loss;
+  // J, or infinity for a clump that gives up more outline than refine_max_iou_loss.
+  const auto objective = [&](const std::vector<Pebble>& p) {
+    const double iou = mean_iou(p);
+    if (iou < floor) return std::numeric_limits<double>::infinity();
     return std::abs(clump_angularity(p) - target) / target + (1.0 - iou);
   };
   const std::vector<Pebble> pool = candidates(hull);

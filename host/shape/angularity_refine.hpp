@@ -9,8 +9,11 @@
 // silhouettes as the hull sees them). Candidates: hull voxel centres on a lattice of about
 // `refine_centres` points, each with its inscribed radius and `refine_small_radius` times it, so
 // a small pebble can sit in a corner (none under refine_min_radius of the largest); every candidate
-// lies inside the hull, as the fill's. Passes stop when no swap lowers J, or after `refine_passes`.
-// Deterministic (fixed order).
+// lies inside the hull, as the fill's. A swap that lowers the mean IoU more than
+// `refine_max_iou_loss` below the start's is refused: a small disc drawn with few pixels has the
+// AI of its pixel staircase, and without that bound one pebble of a particle reached the
+// particle's AI as a disc covering a tenth of its views. Passes stop when no swap lowers J, or
+// after `refine_passes`. Deterministic (fixed order).
 #include "host/shape/clump_template.hpp"
 #include "host/shape/visual_hull.hpp"
 
@@ -22,6 +25,7 @@ namespace mixdem::shape {
 inline constexpr int refine_centres = 200;
 inline constexpr double refine_small_radius = 0.6;
 inline constexpr int refine_passes = 3;
+inline constexpr double refine_max_iou_loss = 0.05;
 // Of the largest inscribed radius: smaller discs are drawn with so few pixels that their outline's
 // AI is that of the pixel staircase (a 1-pebble cube reached the cube's AI with a 2.5-pixel disc).
 inline constexpr double refine_min_radius = 0.25;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,8 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace mixdem::shape;
@@ -88,6 +91,7 @@ TEST(ClumpCli, MakeWritesTemplateAndJsonContract) {
     EXPECT_LE(j.at("view_iou").at(view).get<double>(), 1.0) << view;
   }
   EXPECT_TRUE(j.at("angularity_target_reached").is_boolean());
+  EXPECT_TRUE(j.at("angularity_refined").is_boolean());
   EXPECT_GE(j.at("silhouette_weight").get<double>(), 0.0);
   const TemplateFile t = read_template(out);
   EXPECT_EQ(t.clump.pebbles.size(), 14u);
@@ -154,6 +158,70 @@ TEST(ClumpCli, BadInputExitsTwoNamingTheFile) {
   r = run_mixdem("clump make --views " + dir + "/front.pgm --size 9.5mm -o " + dir + "/y.toml");
   EXPECT_EQ(r.status, 2);
   EXPECT_FALSE(fs::exists(dir + "/y.toml"));
+}
+
+// Issue #27's bad-input list, each named and refused with exit 2 before anything is written: a
+// view with no particle (all light, all dark), a particle touching the image border, views whose
+// shared axis disagrees (a 50 px x extent in front against 20 px in top), fewer than one pebble
+// (make and library). An AI the pebble budget cannot reach is not the input's fault: the
+// template is written, exit 0, a warning and the JSON give the best AI reached.
+TEST(ClumpCli, IssueBadInputListExitsTwo) {
+  const std::string dir = ::testing::TempDir() + "clump_issue_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto pgm = [&](const std::string& name, int w, int h, auto dark) {
+    std::string data = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        data += static_cast<char>(dark(c, r) ? 0 : 255);
+    std::ofstream(dir + "/" + name, std::ios::binary) << data;
+    return dir + "/" + name;
+  };
+  const std::string square =
+      pgm("sq.pgm", 40, 40, [](int c, int r) { return c >= 10 && c < 30 && r >= 10 && r < 30; });
+  const std::string sq3 = " " + square + " " + square + " " + square;
+  const std::string out = dir + "/y.toml";
+  for (const auto& [front, message] : std::vector<std::pair<std::string, std::string>>{
+           {pgm("white.pgm", 40, 40, [](int, int) { return false; }),
+            "white.pgm: empty image: every pixel is light, no particle"},
+           {pgm("black.pgm", 40, 40, [](int, int) { return true; }),
+            "black.pgm: empty image: every pixel is dark, no particle"},
+           {pgm("border.pgm", 40, 40, [](int c, int r) { return c < 30 && r >= 10 && r < 30; }),
+            "border.pgm: the particle touches the image border"},
+           {pgm("wide.pgm", 60, 40,
+                [](int c, int r) { return c >= 5 && c < 55 && r >= 10 && r < 30; }),
+            "views of inconsistent scale: the particle's x extent is 50 px in the front view ("}}) {
+    const CliRun r = run_mixdem("clump make --views " + front + " " + square + " " + square +
+                                " --size 9.5mm -o " + out);
+    EXPECT_EQ(r.status, 2) << front;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  for (const std::string& n : {"0", "-3"}) {
+    const CliRun r =
+        run_mixdem("clump make --views" + sq3 + " --spheres " + n + " --size 9.5mm -o " + out);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--spheres: must be at least 1"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const CliRun lib = run_mixdem("clump library --spheres 0 -o " + dir + "/lib");
+  EXPECT_EQ(lib.status, 2);
+  EXPECT_NE(lib.err.find("--spheres: must be at least 1"), std::string::npos) << lib.err;
+  EXPECT_FALSE(fs::exists(dir + "/lib"));
+  // A cube (AI 510) of one pebble: a disc's outline, far below, however it is placed.
+  const CliRun one =
+      run_mixdem("clump make --views" + sq3 + " --spheres 1 --size 9.5mm -o " + out + " --json");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const nlohmann::json j = parse_json(one.out);
+  EXPECT_FALSE(j.at("angularity_target_reached").get<bool>());
+  const std::string best =
+      std::to_string(static_cast<int>(std::lround(j.at("angularity_index").get<double>())));
+  EXPECT_NE(
+      one.err.find("warning: the clump's AI " + best +
+                   " is not within 15 % of the particle's AI 510 with 1 pebbles (the best reached"),
+      std::string::npos)
+      << one.err;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(ClumpCli, HelpDocumentsTheViewConvention) {
