@@ -11,8 +11,7 @@ namespace mixdem::shape {
 
 namespace {
 
-// The hull seen along one grid axis: cell (p, q) of axes (a, b) is inside when any voxel of its
-// column is.
+// The hull seen along grid axes (a, b) (axis_projection).
 struct HullView {
   int a = 0, b = 0, na = 0, nb = 0;
   std::vector<std::uint8_t> inside;
@@ -20,15 +19,7 @@ struct HullView {
 
 HullView hull_view(const VoxelGrid& g, int a, int b) {
   const int n[3] = {g.nx, g.ny, g.nz};
-  HullView v{a, b, n[a], n[b], std::vector<std::uint8_t>(static_cast<std::size_t>(n[a]) * n[b])};
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i)
-        if (g.inside[g.index(i, j, k)]) {
-          const int ijk[3] = {i, j, k};
-          v.inside[static_cast<std::size_t>(ijk[b]) * v.na + ijk[a]] = 1;
-        }
-  return v;
+  return {a, b, n[a], n[b], axis_projection(g, a, b)};
 }
 
 // IoU of the pebbles' discs with the hull's projection, on the projection's cells.

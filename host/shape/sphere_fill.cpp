@@ -20,8 +20,7 @@ struct Candidate {
   }
 };
 
-// The hull seen along one grid axis: cell (p, q) of axes (a, b) is inside when any voxel of its
-// column is.
+// The hull seen along one grid axis (axis_projection) and the cells the pebbles cover.
 struct Projection {
   int a = 0, b = 0, na = 0, nb = 0;
   std::vector<std::uint8_t> inside, covered;
@@ -30,16 +29,8 @@ struct Projection {
 
 Projection project(const VoxelGrid& g, int a, int b) {
   const int n[3] = {g.nx, g.ny, g.nz};
-  Projection p{a, b, n[a], n[b], {}, {}, 0};
-  p.inside.assign(static_cast<std::size_t>(p.na) * p.nb, 0);
-  p.covered = p.inside;
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i)
-        if (g.inside[g.index(i, j, k)]) {
-          const int ijk[3] = {i, j, k};
-          p.inside[static_cast<std::size_t>(ijk[b]) * p.na + ijk[a]] = 1;
-        }
+  Projection p{a, b, n[a], n[b], axis_projection(g, a, b), {}, 0};
+  p.covered.assign(p.inside.size(), 0);
   p.cells = static_cast<long>(std::count(p.inside.begin(), p.inside.end(), std::uint8_t{1}));
   return p;
 }

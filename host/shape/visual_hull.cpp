@@ -86,6 +86,19 @@ long VoxelGrid::count() const {
   return static_cast<long>(std::count(inside.begin(), inside.end(), std::uint8_t{1}));
 }
 
+std::vector<std::uint8_t> axis_projection(const VoxelGrid& g, int a, int b) {
+  const int n[3] = {g.nx, g.ny, g.nz};
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(n[a]) * n[b], 0);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        if (g.inside[g.index(i, j, k)]) {
+          const int ijk[3] = {i, j, k};
+          cells[static_cast<std::size_t>(ijk[b]) * n[a] + ijk[a]] = 1;
+        }
+  return cells;
+}
+
 VoxelGrid voxel_hull(const ThreeViews& v, int resolution) {
   if (resolution < min_resolution || resolution > max_resolution)
     throw InputError("resolution", "must lie in [" + std::to_string(min_resolution) + ", " +

@@ -51,6 +51,10 @@ struct VoxelGrid {
 constexpr int min_resolution = 4, max_resolution = 200;
 VoxelGrid voxel_hull(const ThreeViews& v, int resolution);
 
+// The hull seen along one grid axis: cell (p, q) of grid axes (a, b), at index q * n_a + p, is 1
+// when any voxel of its column is inside.
+std::vector<std::uint8_t> axis_projection(const VoxelGrid& g, int a, int b);
+
 // Exact squared Euclidean distance (in voxels^2) from each voxel centre to the nearest outside
 // voxel centre (0 outside); separable lower-envelope transform of Felzenszwalb & Huttenlocher,
 // "Distance transforms of sampled functions", Theory of Computing 8 (2012).
