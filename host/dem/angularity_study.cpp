@@ -1,7 +1,7 @@
 // The angularity packing study (seed 9.3: more angular aggregates pack looser at the same
 // friction): one gravity packing per AI group and placement seed, the same gradation and limits.
-// A run whose folder holds a finished record of the same deck, group and seed is not run again,
-// so an interrupted study resumes where it stopped.
+// A run whose folder holds a finished record of the same deck (the same TOML; comments aside),
+// group and seed is not run again, so an interrupted study resumes where it stopped.
 #include "host/dem/angularity_summary.hpp"
 #include "host/dem/pack_run.hpp"
 #include "host/io/atomic_file.hpp"
@@ -10,6 +10,7 @@
 #include "mixdem_version.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -45,13 +46,25 @@ nlohmann::json run_row(const nlohmann::json& j, const std::string& group, std::u
           {"directory", directory}};
 }
 
+// Whether a record's deck says what this deck says: the same TOML, comments and layout aside (a
+// comment edit does not make finished runs run again).
+bool same_deck(const std::string& recorded, const std::string& text) {
+  if (recorded == text) return true;
+  try {
+    return toml::parse(recorded) == toml::parse(text);
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 // The finished record of this run in its folder, or null.
 nlohmann::json finished_run(const fs::path& record, const PackDeck& deck, const std::string& group,
                             std::uint64_t seed) {
   std::ifstream in(record);
   if (!in) return nullptr;
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || j.value("deck", "") != deck.text || !j.contains("row")) return nullptr;
+  if (j.is_discarded() || !same_deck(j.value("deck", ""), deck.text) || !j.contains("row"))
+    return nullptr;
   const nlohmann::json& row = j["row"];
   if (row.value("group", "") != group || row.value("seed", std::uint64_t{0}) != seed)
     return nullptr;

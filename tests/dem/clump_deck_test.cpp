@@ -169,10 +169,21 @@ TEST(ClumpDeck, EachGroupStudyRunsEveryGroupSlow) {
                                    m["radius"].get<double>()};
     EXPECT_NEAR(measure_porosity(bed, sphere).porosity, m["porosity"].get<double>(), 1e-12);
   }
-  // A second start finds every run finished and only gathers them again.
-  const PackResult again = run_pack(deck, o);
-  EXPECT_NE(again.report.find("not run again"), std::string::npos);
+  // A second start finds every run finished and only gathers them again, also when only the
+  // deck's comments changed; a changed value runs them all again.
+  const auto finished = [](const std::string& report) {
+    long n = 0;
+    for (auto at = report.find("not run again"); at != std::string::npos;
+         at = report.find("not run again", at + 1))
+      ++n;
+    return n;
+  };
+  const PackResult again = run_pack(parse_pack_deck("# a new comment\n" + text, kDeck), o);
+  EXPECT_EQ(finished(again.report), 10);
   EXPECT_EQ(again.results["groups"], r.results["groups"]);
+  std::string longer = text;
+  longer.replace(longer.find("max_cycles = 200"), 16, "max_cycles = 400");
+  EXPECT_EQ(finished(run_pack(parse_pack_deck(longer, kDeck), o).report), 0);
   fs::remove_all(dir);
 }
 
