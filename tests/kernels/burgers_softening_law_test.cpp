@@ -116,5 +116,47 @@ TEST(BurgersSofteningLaw, BelowTheStrengthItIsTheBurgersLaw) {
   EXPECT_EQ(s1.plastic_displacement, 0.0);
 }
 
+// The return on the step's tangent 1 / C (not the Maxwell spring K_m): the Burger's element then
+// carries exactly the elastic share of each increment, du - dU_p along the flow, so a bare
+// Burger's element (eqs. 4.25, 4.36) driven by that share reproduces the bond's force, step by
+// step, while it softens. A Kelvin dashpot with dt / (2 C_k) = 1 / K_m and h = K_k dt / (2 C_k)
+// = 1 makes the tangent 2 / (3 / K_m + dt / C_m) = 0.67 K_m, so a return on K_m misses by a third
+// of every plastic step. Tolerance 1e-9 of F_c: the identity is exact up to rounding.
+TEST(BurgersSofteningLaw, SofteningReturnsOnTheStepTangentInTensionAndInShear) {
+  Law::Pair p = pair();
+  const double dt = contact().dt;
+  for (BurgersElement* e : {&p.normal, &p.shear}) {
+    e->kelvin_viscosity = 0.5 * km * dt;
+    e->kelvin_stiffness = km;
+  }
+  const BurgersStep sn = burgers_step(p.normal, dt), ss = burgers_step(p.shear, dt);
+  ASSERT_LT(sn.a * sn.inverse_ca, 0.7 * km); // the tangent is far from K_m
+  for (const bool shear : {false, true}) {
+    SingleContact c = contact();
+    Law::State st;
+    const BurgersStep& s = shear ? ss : sn;
+    double uk = 0.0, g = 0.0; // the bare element, "+" convention: tension pulls g < 0
+    const double v = 2.0 * (shear ? p.shear_strength : p.tensile_strength) / cm; // C_m v = 2 F_c
+    int softening_steps = 0;
+    for (int n = 1; n <= 200000 && st.broken == 0.0; ++n) {
+      const double up_before = st.plastic_displacement;
+      const ContactForce out = shear ? Law::update(st, c.step(0.0, v * c.dt), p)
+                                     : Law::update(st, c.step(-v * c.dt, 0.0), p);
+      if (st.broken != 0.0) break;
+      // The elastic share: the pull (or slide) less the plastic flow along it.
+      const double du = (shear ? v * c.dt : -v * c.dt) +
+                        (shear ? -1.0 : 1.0) * (st.plastic_displacement - up_before);
+      const double g_new = burgers_force(s, du, uk, g);
+      uk = kelvin_displacement(s, uk, g_new, g);
+      g = g_new;
+      const double carried = shear ? -st.shear_force.x : out.normal;
+      ASSERT_NEAR(carried, g, 1e-9 * p.tensile_strength) << (shear ? "shear " : "normal ") << n;
+      if (st.plastic_displacement > up_before) ++softening_steps;
+    }
+    EXPECT_GT(softening_steps, 100) << shear;
+    EXPECT_NE(st.broken, 0.0) << shear;
+  }
+}
+
 } // namespace
 } // namespace mixdem::dem
