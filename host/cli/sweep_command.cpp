@@ -4,6 +4,7 @@
 #include "host/cli/design_deck.hpp"
 #include "host/cli/output.hpp"
 #include "host/sweep/design_sweep.hpp"
+#include "host/sweep/level_summary.hpp"
 #include "host/sweep/response_plots.hpp"
 #include "host/sweep/sweep_run.hpp"
 #include "math/error.hpp"
@@ -95,6 +96,7 @@ int run_cases(const SweepCliOptions& o, const sweep::SweepDeck& deck, sweep::Wor
                                     !o.quiet};
   sweep::PreparedSweep prepared = sweep::prepare_sweep(deck, options);
   const sweep::SweepSummary s = sweep::run_sweep(deck, options, prepared, workers);
+  sweep::write_level_summary(deck, s.table, o.output);
   plots_or_warning(deck, [&] { sweep::plot_case_responses(deck, s.table, o.output); });
   if (ctx.json)
     print_all(json_text(summary_json(s, o.output)));

@@ -32,6 +32,29 @@ std::vector<std::vector<AxisValue>> factorial_cases(const std::vector<Axis>& axe
   return cases;
 }
 
+std::vector<std::vector<AxisValue>> one_at_a_time_cases(const std::vector<Axis>& axes) {
+  std::vector<AxisValue> base;
+  for (const Axis& a : axes)
+    base.push_back(a.levels.front());
+  std::vector<std::vector<AxisValue>> cases{base};
+  for (std::size_t k = 0; k < axes.size(); ++k)
+    for (std::size_t j = 1; j < axes[k].levels.size(); ++j) {
+      cases.push_back(base);
+      cases.back()[k] = axes[k].levels[j];
+    }
+  return cases;
+}
+
+std::optional<std::size_t> one_at_a_time_axis(const std::vector<Axis>& axes, std::size_t index) {
+  if (index == 0) return std::nullopt;
+  std::size_t first = 1;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    first += axes[k].levels.size() - 1;
+    if (index < first) return k;
+  }
+  return std::nullopt;
+}
+
 namespace {
 // splitmix64 (Steele, Lea and Flood 2014): fixed integer arithmetic, portable bit for bit.
 struct SplitMix64 {

@@ -46,6 +46,13 @@ struct Axis {
 // Full factorial: every combination, the first axis varying slowest.
 std::vector<std::vector<AxisValue>> factorial_cases(const std::vector<Axis>& axes);
 
+// One at a time: every axis's first level is the base point (case 0); then each other level of
+// each axis in turn, the other axes at their first level (seed Figure 9-14's sensitivity study,
+// Figure 9-16's gradations moving one sieve each). 1 + sum (levels - 1) cases.
+std::vector<std::vector<AxisValue>> one_at_a_time_cases(const std::vector<Axis>& axes);
+// The axis case `index` of that plan varies; none for the base point.
+std::optional<std::size_t> one_at_a_time_axis(const std::vector<Axis>& axes, std::size_t index);
+
 // Latin hypercube (McKay, Beckman and Conover 1979): `samples` cases, each axis cut into
 // `samples` equal strata visited once each in a random order, a uniform point inside the stratum
 // (ranges; log ranges in log space) or the list entry the point falls on. The generator is

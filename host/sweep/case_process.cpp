@@ -35,16 +35,28 @@ std::vector<char*> pointers(std::vector<std::string>& s) {
 }
 } // namespace
 
-CaseProcess::CaseProcess(const CaseLaunch& launch) : m_start(std::chrono::steady_clock::now()) {
+std::string case_stdout_name(const std::vector<std::string>& commands, std::size_t i) {
+  return commands.size() == 1 ? case_stdout_name() : "stdout_" + commands[i] + ".json";
+}
+
+CaseProcess::CaseProcess(const CaseLaunch& launch)
+    : m_launch(launch), m_start(std::chrono::steady_clock::now()) {
+  spawn();
+}
+
+void CaseProcess::spawn() {
+  const CaseLaunch& launch = m_launch;
   const std::string dir = launch.directory.string();
-  const std::string out = (launch.directory / case_stdout_name()).string();
+  const std::string out =
+      (launch.directory / case_stdout_name(launch.commands, m_running)).string();
   const std::string err = (launch.directory / case_stderr_name()).string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int append = m_running == 0 ? O_TRUNC : O_APPEND;
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | append, 0644);
   // The child starts with default SIGINT/SIGTERM handling even if this process catches them.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -54,7 +66,11 @@ CaseProcess::CaseProcess(const CaseLaunch& launch) : m_start(std::chrono::steady
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
-  std::vector<std::string> args{launch.executable, launch.command, case_deck_name(), "--json"};
+  std::vector<std::string> args{launch.executable, launch.commands[m_running], case_deck_name(),
+                                "--json"};
+  // Several commands each write into their own folder, so that their results tables (the lab
+  // tests' results.json) stay apart.
+  if (launch.commands.size() > 1) args.insert(args.end(), {"--output", launch.commands[m_running]});
   std::vector<std::string> env = child_environment(launch.threads);
   const int rc = posix_spawn(&m_pid, launch.executable.c_str(), &actions, &attr,
                              pointers(args).data(), pointers(env).data());
@@ -67,7 +83,8 @@ CaseProcess::CaseProcess(const CaseLaunch& launch) : m_start(std::chrono::steady
 }
 
 CaseProcess::CaseProcess(CaseProcess&& other) noexcept
-    : m_pid(other.m_pid), m_start(other.m_start) {
+    : m_launch(std::move(other.m_launch)), m_running(other.m_running), m_pid(other.m_pid),
+      m_start(other.m_start) {
   other.m_pid = -1;
 }
 
@@ -96,7 +113,18 @@ std::optional<CaseExit> CaseProcess::poll() {
   if (m_pid <= 0) return std::nullopt;
   int status = 0;
   const pid_t r = ::waitpid(m_pid, &status, WNOHANG);
-  if (r == m_pid) return exited(status);
+  if (r != m_pid) return std::nullopt;
+  const bool next =
+      WIFEXITED(status) && WEXITSTATUS(status) == 0 && m_running + 1 < m_launch.commands.size();
+  if (!next) return exited(status);
+  ++m_running;
+  try {
+    spawn();
+  } catch (const std::exception&) { // as a child that cannot start under MPI: "cannot execute"
+    CaseExit e = exited(0);
+    e.exit_status = 127;
+    return e;
+  }
   return std::nullopt;
 }
 

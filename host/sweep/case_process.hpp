@@ -1,23 +1,28 @@
 #pragma once
 // One case run as a child process of the same mixdem binary: `mixdem <command> deck.toml --json`
-// in the case folder, stdout to stdout.json, stderr to stderr.txt. A child keeps a crashing or
-// aborting case (a DEM run that dies, Kokkos that cannot initialise twice in one process) from
-// taking the sweep down, and gives each case its own thread count; a case costs one process start
-// (milliseconds, against seconds to hours of work; the vectorised engine covers the fast cases).
+// in the case folder, stdout to stdout.json, stderr to stderr.txt. A case of several commands
+// (`command = ["emod", "strength"]`) runs them one after the other on the same deck, each while
+// the one before exited 0, with `--output <c>`, command c's stdout to stdout_<c>.json, every
+// stderr to stderr.txt. A
+// child keeps a crashing or aborting case (a DEM run that dies, Kokkos that cannot initialise twice
+// in one process) from taking the sweep down, and gives each case its own thread count; a case
+// costs one process start (milliseconds, against seconds to hours of work; the vectorised engine
+// covers the fast cases).
 #include <sys/types.h>
 
 #include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mixdem::sweep {
 
 struct CaseLaunch {
-  std::string executable;          // this mixdem (/proc/self/exe)
-  std::string command;             // design, pack, ...
-  std::filesystem::path directory; // holds deck.toml; outputs go here
-  int threads = 0;                 // OMP_NUM_THREADS of the child; 0 leaves the environment as is
+  std::string executable;            // this mixdem (/proc/self/exe)
+  std::vector<std::string> commands; // design, pack, ...; several run in turn
+  std::filesystem::path directory;   // holds deck.toml; outputs go here
+  int threads = 0;                   // OMP_NUM_THREADS of the child; 0 leaves the environment as is
 };
 
 struct CaseExit {
@@ -38,8 +43,11 @@ public:
   void signal(int sig) const;
 
 private:
+  CaseLaunch m_launch;
+  std::size_t m_running = 0; // the command the child runs
   pid_t m_pid = -1;
   std::chrono::steady_clock::time_point m_start;
+  void spawn();
   CaseExit exited(int wait_status);
 };
 
@@ -50,6 +58,8 @@ inline const char* case_deck_name() {
 inline const char* case_stdout_name() {
   return "stdout.json";
 }
+// Command i's JSON: stdout.json when it is the case's only command, else stdout_<command>.json.
+std::string case_stdout_name(const std::vector<std::string>& commands, std::size_t i);
 inline const char* case_stderr_name() {
   return "stderr.txt";
 }

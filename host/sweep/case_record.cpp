@@ -99,12 +99,20 @@ CaseRecord finish_case(const SweepDeck& deck, std::size_t index, const std::stri
     if (r.message.empty()) r.message = fmt::format("exit status {}", exit.exit_status);
     return r;
   }
+  // One command's output as it is; several as {"<command>": its output, ...}.
   nlohmann::json out;
-  try {
-    out = nlohmann::json::parse(read_text(directory / case_stdout_name()));
-  } catch (const nlohmann::json::exception& e) {
-    r.message = std::string("output is not JSON: ") + e.what();
-    return r;
+  for (std::size_t i = 0; i < deck.commands.size(); ++i) {
+    const std::string name = case_stdout_name(deck.commands, i);
+    try {
+      nlohmann::json j = nlohmann::json::parse(read_text(directory / name));
+      if (deck.commands.size() == 1)
+        out = std::move(j);
+      else
+        out[deck.commands[i]] = std::move(j);
+    } catch (const nlohmann::json::exception& e) {
+      r.message = fmt::format("{} is not JSON: {}", name, e.what());
+      return r;
+    }
   }
   for (const Metric& m : deck.metrics) {
     const nlohmann::json::json_pointer p(m.pointer);

@@ -2,10 +2,12 @@
 
 #include "host/sweep/stop_request.hpp"
 
+#include <fmt/format.h>
 #include <mpi.h>
 #include <signal.h>
 
 #include <chrono>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -14,14 +16,19 @@ namespace mixdem::sweep {
 namespace {
 enum Tag { tag_case = 1, tag_stop = 2, tag_exit = 3, tag_interrupt = 4 };
 
-// A case on the wire: "threads\ncommand\ndirectory".
+// A case on the wire: "threads\ncommand command ...\ndirectory" (command names have no spaces).
 std::string encode(const CaseLaunch& l) {
-  return std::to_string(l.threads) + "\n" + l.command + "\n" + l.directory.string();
+  return std::to_string(l.threads) + "\n" + fmt::format("{}", fmt::join(l.commands, " ")) + "\n" +
+         l.directory.string();
 }
 
 CaseLaunch decode(const std::string& s, const std::string& executable) {
   const std::size_t a = s.find('\n'), b = s.find('\n', a + 1);
-  return {executable, s.substr(a + 1, b - a - 1), s.substr(b + 1), std::stoi(s.substr(0, a))};
+  std::vector<std::string> commands;
+  std::istringstream names(s.substr(a + 1, b - a - 1));
+  for (std::string c; names >> c;)
+    commands.push_back(c);
+  return {executable, commands, s.substr(b + 1), std::stoi(s.substr(0, a))};
 }
 
 // Runs one dealt case to its end, passing on an interrupt from rank 0 or this rank's signal. A

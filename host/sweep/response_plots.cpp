@@ -48,6 +48,13 @@ io::PlotSeries sorted_points(const std::string& label, std::vector<std::pair<dou
   return s;
 }
 
+// One at a time, axis k's plot holds the base point and the cases that vary k alone.
+bool on_axis_line(const SweepDeck& deck, std::size_t index, std::size_t k) {
+  if (deck.plan != Plan::one_at_a_time) return true;
+  const std::optional<std::size_t> varied = one_at_a_time_axis(deck.axes, index);
+  return !varied || *varied == k;
+}
+
 std::string axis_label(const Axis& a) {
   if (a.gradation) return "passing " + a.name.substr(a.name.find('_') + 1) + " mm (%)";
   return a.name;
@@ -65,7 +72,8 @@ std::vector<fs::path> plot_case_responses(const SweepDeck& deck,
     for (std::size_t m = 0; m < deck.metrics.size(); ++m) {
       std::vector<std::pair<double, double>> xy;
       for (const CaseRecord& r : records)
-        if (r.status == CaseStatus::ok && m < r.metrics.size() && r.metrics[m])
+        if (r.status == CaseStatus::ok && m < r.metrics.size() && r.metrics[m] &&
+            on_axis_line(deck, r.index, k))
           xy.emplace_back(r.axes[k].number, *r.metrics[m]);
       if (xy.empty()) continue;
       const io::PlotSeries s = sorted_points(deck.metrics[m].name, std::move(xy));

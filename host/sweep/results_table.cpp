@@ -52,7 +52,7 @@ void write_results(const SweepDeck& deck, const std::vector<CaseRecord>& records
   const std::size_t n = records.size();
   io::H5Writer h5((output / "results.h5").string());
   h5.provenance(deck.text);
-  h5.attribute("/", "command", deck.command);
+  h5.attribute("/", "command", fmt::format("{}", fmt::join(deck.commands, " ")));
   h5.attribute("/", "base_deck", deck.base_file.string());
   std::vector<std::int64_t> index(n), exit_status(n), status(n);
   std::vector<double> run_time(n);

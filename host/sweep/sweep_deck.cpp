@@ -29,14 +29,17 @@ std::vector<Metric> default_metrics(const std::string& command) {
   return {};
 }
 
-std::vector<Metric> read_metrics(const io::DeckTable& sweep, const std::string& command) {
+std::vector<Metric> read_metrics(const io::DeckTable& sweep,
+                                 const std::vector<std::string>& commands) {
   const auto t = sweep.optional_table("metrics");
   if (!t) {
-    std::vector<Metric> m = default_metrics(command);
+    std::vector<Metric> m =
+        commands.size() == 1 ? default_metrics(commands[0]) : std::vector<Metric>{};
     if (m.empty())
       throw sweep.error("metrics",
-                        "give [sweep.metrics] (column = \"/json/pointer\") for command '" +
-                            command + "'");
+                        fmt::format("give [sweep.metrics] (column = \"/json/pointer\") for command "
+                                    "{}",
+                                    fmt::join(commands, " + ")));
     return m;
   }
   std::vector<Metric> m;
@@ -44,6 +47,11 @@ std::vector<Metric> read_metrics(const io::DeckTable& sweep, const std::string& 
     const std::string pointer = t->string(name);
     if (pointer.empty() || pointer.front() != '/')
       throw t->error(name, "a JSON pointer starts with '/', got \"" + pointer + "\"");
+    const std::string head = pointer.substr(1, pointer.find('/', 1) - 1);
+    if (commands.size() > 1 && std::find(commands.begin(), commands.end(), head) == commands.end())
+      throw t->error(name, fmt::format("with several commands a pointer starts with the command "
+                                       "whose output it reads (/{}/...), got \"{}\"",
+                                       commands[0], pointer));
     m.push_back({name, pointer});
   }
   if (m.empty()) throw sweep.error("metrics", "is empty: name at least one column");
@@ -226,10 +234,17 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
   d.text = root.source().text;
   d.title = root.string_or("title", "");
   const io::DeckTable s = root.table("sweep");
-  d.command = s.string("command");
-  if (std::find(deck_commands.begin(), deck_commands.end(), d.command) == deck_commands.end())
-    throw s.error("command", fmt::format("'{}' is not a deck command of this mixdem (one of: {})",
-                                         d.command, fmt::join(deck_commands, ", ")));
+  const toml::node* command = root.source().root.at_path("sweep.command").node();
+  d.commands = command && command->is_array() ? s.strings("command")
+                                              : std::vector<std::string>{s.string("command")};
+  if (d.commands.empty()) throw s.error("command", "names no command");
+  for (const std::string& c : d.commands) {
+    if (std::find(deck_commands.begin(), deck_commands.end(), c) == deck_commands.end())
+      throw s.error("command", fmt::format("'{}' is not a deck command of this mixdem (one of: {})",
+                                           c, fmt::join(deck_commands, ", ")));
+    if (std::count(d.commands.begin(), d.commands.end(), c) > 1)
+      throw s.error("command", fmt::format("names '{}' twice", c));
+  }
   d.base_file = s.string("base");
   if (d.base_file.is_relative()) d.base_file = fs::path(d.file).parent_path() / d.base_file;
   d.base_file = d.base_file.lexically_normal();
@@ -237,9 +252,12 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
   d.base = base.source().root;
 
   const std::string plan = s.string_or("plan", "factorial");
-  if (plan != "factorial" && plan != "latin-hypercube")
-    throw s.error("plan", "is \"factorial\" or \"latin-hypercube\", got \"" + plan + "\"");
-  d.plan = plan == "factorial" ? Plan::factorial : Plan::latin_hypercube;
+  if (plan != "factorial" && plan != "latin-hypercube" && plan != "one-at-a-time")
+    throw s.error("plan", "is \"factorial\", \"latin-hypercube\" or \"one-at-a-time\", got \"" +
+                              plan + "\"");
+  d.plan = plan == "factorial"         ? Plan::factorial
+           : plan == "latin-hypercube" ? Plan::latin_hypercube
+                                       : Plan::one_at_a_time;
   const bool latin = d.plan == Plan::latin_hypercube;
   if (latin) {
     const std::int64_t n = s.integer("samples");
@@ -256,8 +274,10 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
   if (engine != "cases" && engine != "vectorised")
     throw s.error("engine", "is \"cases\" or \"vectorised\", got \"" + engine + "\"");
   d.engine = engine == "cases" ? Engine::cases : Engine::vectorised;
-  if (d.engine == Engine::vectorised && d.command != "design")
+  if (d.engine == Engine::vectorised && d.commands != std::vector<std::string>{"design"})
     throw s.error("engine", "the vectorised engine runs design decks only (command = \"design\")");
+  if (d.engine == Engine::vectorised && d.plan == Plan::one_at_a_time)
+    throw s.error("plan", "the vectorised engine runs factorial and Latin hypercube plans");
   if (auto v = root.optional_table("vectorised")) {
     if (d.engine != Engine::vectorised)
       throw root.error("vectorised", "only read with sweep.engine = \"vectorised\"");
@@ -271,7 +291,7 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
     if (limit < 0) throw v->error("table_limit", fmt::format("must be >= 0, got {}", limit));
     d.vectorised.table_limit = static_cast<std::size_t>(limit);
   }
-  if (d.engine == Engine::cases) d.metrics = read_metrics(s, d.command);
+  if (d.engine == Engine::cases) d.metrics = read_metrics(s, d.commands);
   d.plots = s.boolean_or("plots", true);
 
   for (const io::DeckTable& a : root.tables("axis"))
@@ -285,9 +305,11 @@ SweepDeck read(const io::DeckTable& root, const std::vector<std::string>& deck_c
   // Bounded before any case is made: each case of the cases engine is a process and a folder,
   // a Latin hypercube is held in memory whole, the vectorised factorial streams its cases.
   double total = latin ? static_cast<double>(d.samples) : 1.0;
-  if (!latin)
-    for (const Axis& a : d.axes)
+  for (const Axis& a : d.axes)
+    if (d.plan == Plan::factorial)
       total *= static_cast<double>(a.levels.size());
+    else if (d.plan == Plan::one_at_a_time)
+      total += static_cast<double>(a.levels.size()) - 1.0;
   const double limit = d.engine == Engine::cases ? 1e6 : latin ? 1e7 : 1e12;
   if (total > limit) {
     const std::string what = fmt::format("{:.4g} cases; at most {:g} with {} and the {} engine",
@@ -311,6 +333,7 @@ SweepDeck parse_sweep_deck(const std::string& text, const std::string& name,
 std::vector<std::vector<AxisValue>> plan_cases(const SweepDeck& deck) {
   if (deck.plan == Plan::latin_hypercube)
     return latin_hypercube_cases(deck.axes, deck.samples, deck.seed);
+  if (deck.plan == Plan::one_at_a_time) return one_at_a_time_cases(deck.axes);
   return factorial_cases(deck.axes);
 }
 

@@ -21,7 +21,7 @@ struct Metric {
   std::string pointer; // "/vma_percent", "/modulus/0/e_star_mpa"
 };
 
-enum class Plan { factorial, latin_hypercube };
+enum class Plan { factorial, latin_hypercube, one_at_a_time };
 enum class Engine { cases, vectorised };
 
 // The vectorised mix-design sweep: |E*| at one (T, f), a table only up to a size.
@@ -33,7 +33,10 @@ struct VectorisedSettings {
 
 struct SweepDeck {
   std::string file, text, title;
-  std::string command;             // mixdem subcommand run on each case deck
+  // The mixdem subcommand run on each case deck, or several run in turn on it (`command =
+  // ["emod", "strength"]`: both tests on the case's deck); then each metric's pointer starts with
+  // the command whose output it reads ("/strength/results/0/peak_stress_kpa").
+  std::vector<std::string> commands;
   std::filesystem::path base_file; // as resolved (relative to the sweep deck)
   toml::table base;                // the base deck as parsed
   Plan plan = Plan::factorial;

@@ -104,7 +104,7 @@ SweepSummary run_sweep(const SweepDeck& deck, const SweepOptions& options, Prepa
       const std::size_t i = queue.front();
       queue.pop_front();
       workers.start(i,
-                    {options.executable, deck.command, prepared.directories[i], options.threads});
+                    {options.executable, deck.commands, prepared.directories[i], options.threads});
       busy = true;
     }
     for (const FinishedCase& f : workers.poll()) {
