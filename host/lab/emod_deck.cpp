@@ -40,12 +40,9 @@ MasticAtTemperature read_mastic(const io::DeckTable& t) {
 
 } // namespace
 
-EmodDeck load_emod_deck(const std::string& path) {
-  const std::string text = mix::read_text_file(path);
-  const io::DeckTable root = io::parse_deck(text, path);
-  EmodDeck d;
-  d.specimen = read_specimen_deck(root, path, text);
-  EmodSpec& e = d.emod;
+EmodSpec read_emod_spec(const io::DeckTable& root, const std::string& path,
+                        const SpecimenDeck& specimen) {
+  EmodSpec e;
   const io::DeckTable t = root.table("emod");
   if (t.has("frequencies")) e.frequencies_hz = t.quantities("frequencies", Dim::Frequency);
   for (double f : e.frequencies_hz)
@@ -91,7 +88,7 @@ EmodDeck load_emod_deck(const std::string& path) {
     throw t.error("aggregate_modulus",
                   fmt::format("must lie in (0, 1000] GPa, got {:g} Pa", e.aggregate_modulus));
   if (t.has("side_material"))
-    e.side_material = dem::material_index(t, "side_material", d.specimen.model.materials);
+    e.side_material = dem::material_index(t, "side_material", specimen.model.materials);
   for (const io::DeckTable& m : t.tables("temperature")) {
     e.temperatures.push_back(read_mastic(m));
     for (std::size_t k = 0; k + 1 < e.temperatures.size(); ++k)
@@ -121,7 +118,17 @@ EmodDeck load_emod_deck(const std::string& path) {
     e.calibration_data = beside_deck(path, t.string("calibration_data"));
   if (e.temperatures.empty())
     throw t.error("temperature", "the deck has no [[emod.temperature]] (mastic parameters)");
-  e.output_directory = d.specimen.output_directory;
+  return e;
+}
+
+EmodDeck load_emod_deck(const std::string& path) {
+  const std::string text = mix::read_text_file(path);
+  const io::DeckTable root = io::parse_deck(text, path);
+  EmodDeck d;
+  d.specimen = read_specimen_deck(root, path, text);
+  d.emod = read_emod_spec(root, path, d.specimen);
+  d.emod.output_directory = d.specimen.output_directory;
+  if (root.has("strength")) read_strength_spec(root, d.specimen); // checked, run by `strength`
   root.finish();
   return d;
 }

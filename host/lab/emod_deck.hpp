@@ -48,7 +48,12 @@ struct EmodDeck {
   EmodSpec emod;
 };
 
+// A deck may carry [strength] too (a study running both tests on one specimen, `mixdem sweep`'s
+// command = ["emod", "strength"]): each loader checks the other's table.
 EmodDeck load_emod_deck(const std::string& path);
+// The deck's [emod] table; `path` resolves its files, `specimen` names the materials.
+EmodSpec read_emod_spec(const io::DeckTable& root, const std::string& path,
+                        const SpecimenDeck& specimen);
 
 // The specimen of a specimen deck, an emod deck or a strength deck (whose [emod] or [strength]
 // is checked too).

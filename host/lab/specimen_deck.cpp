@@ -104,15 +104,16 @@ SpecimenDeck read_specimen_deck(const io::DeckTable& root, const std::string& fi
   if (lib.is_relative()) lib = std::filesystem::path(file).parent_path() / lib;
   s.library = lib.lexically_normal().string();
   s.aggregate_material = dem::material_index(c, "material", d.model.materials);
-  s.group_proportions = shape::read_group_proportions(c.table("angularity"));
+  s.group_proportions = shape::read_group_choice(c);
   s.templates = dem::load_clump_shapes(s.library, d.model);
   for (std::size_t g = 0; g < shape::ai_groups.size(); ++g) {
     bool has = false;
     for (const shape::LibraryTemplate& lt : s.templates)
       has = has || lt.group == static_cast<int>(g);
     if (s.group_proportions[g] > 0.0 && !has)
-      throw c.error("angularity", fmt::format("the library {} has no template of AI group {}",
-                                              s.library, shape::ai_groups[g].name));
+      throw c.error(c.has("group") ? "group" : "angularity",
+                    fmt::format("the library {} has no template of AI group {}", s.library,
+                                shape::ai_groups[g].name));
   }
   if (const auto o = root.optional_table("output"))
     d.output_directory = o->string_or("directory", "");

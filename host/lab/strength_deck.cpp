@@ -2,6 +2,7 @@
 
 #include "host/contact/law_reader.hpp"
 #include "host/dem/pack_deck.hpp"
+#include "host/lab/emod_deck.hpp"
 #include "host/lab/fahrenheit.hpp"
 #include "math/error.hpp"
 #include "mixdesign/text_file.hpp"
@@ -47,12 +48,8 @@ void check_rate(double rate, const std::string& key) {
                      fmt::format("a platen speed must lie in (0, 10000] mm/min, got {:g}", rate));
 }
 
-StrengthDeck load_strength_deck(const std::string& path) {
-  const std::string text = mix::read_text_file(path);
-  const io::DeckTable root = io::parse_deck(text, path);
-  StrengthDeck d;
-  d.specimen = read_specimen_deck(root, path, text);
-  StrengthSpec& s = d.strength;
+StrengthSpec read_strength_spec(const io::DeckTable& root, const SpecimenDeck& specimen) {
+  StrengthSpec s;
   const io::DeckTable t = root.table("strength");
   if (t.has("rates")) s.rates_mm_min = t.numbers("rates");
   if (s.rates_mm_min.empty()) throw t.error("rates", "give at least one platen speed (mm/min)");
@@ -75,7 +72,7 @@ StrengthDeck load_strength_deck(const std::string& path) {
   s.aggregate_modulus =
       bounded(t, "aggregate_modulus", Dim::Pressure, s.aggregate_modulus, 1e6, 1e12, "Pa");
   if (t.has("side_material"))
-    s.side_material = dem::material_index(t, "side_material", d.specimen.model.materials);
+    s.side_material = dem::material_index(t, "side_material", specimen.model.materials);
   for (const io::DeckTable& m : t.tables("temperature")) {
     s.temperatures.push_back(read_bond(m));
     for (std::size_t k = 0; k + 1 < s.temperatures.size(); ++k)
@@ -84,6 +81,16 @@ StrengthDeck load_strength_deck(const std::string& path) {
   }
   if (s.temperatures.empty())
     throw t.error("temperature", "the deck has no [[strength.temperature]] (mastic bond)");
+  return s;
+}
+
+StrengthDeck load_strength_deck(const std::string& path) {
+  const std::string text = mix::read_text_file(path);
+  const io::DeckTable root = io::parse_deck(text, path);
+  StrengthDeck d;
+  d.specimen = read_specimen_deck(root, path, text);
+  d.strength = read_strength_spec(root, d.specimen);
+  if (root.has("emod")) read_emod_spec(root, path, d.specimen); // checked, run by `emod`
   root.finish();
   return d;
 }

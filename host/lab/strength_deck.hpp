@@ -43,7 +43,10 @@ struct StrengthDeck {
   StrengthSpec strength;
 };
 
+// A deck may carry [emod] too (emod_deck.hpp): it is checked, not run.
 StrengthDeck load_strength_deck(const std::string& path);
+// The deck's [strength] table, its materials those of `specimen`.
+StrengthSpec read_strength_spec(const io::DeckTable& root, const SpecimenDeck& specimen);
 
 // The condition's mastic bond, or InputError naming `key` when the deck has none there.
 const MasticBond& bond_at(const StrengthSpec& s, double temperature_k, const std::string& key);

@@ -32,6 +32,22 @@ std::array<double, ai_groups.size()> read_group_proportions(const io::DeckTable&
   return p;
 }
 
+std::array<double, ai_groups.size()> read_group_choice(const io::DeckTable& t) {
+  if (t.has("group") == t.has("angularity"))
+    throw t.error("angularity", "give either an angularity table (proportion per AI group) or "
+                                "group = \"...\" (every clump from one group)");
+  if (!t.has("group")) return read_group_proportions(t.table("angularity"));
+  const std::string name = t.string("group");
+  const auto g = std::find_if(ai_groups.begin(), ai_groups.end(),
+                              [&](const AiGroup& a) { return name == a.name; });
+  if (g == ai_groups.end())
+    throw t.error("group",
+                  "unknown AI group '" + name + "'; use 375-450, 450-525, 525-600, 600-675, >675");
+  std::array<double, ai_groups.size()> p{};
+  p[static_cast<std::size_t>(g - ai_groups.begin())] = 1.0;
+  return p;
+}
+
 PopulationSpec read_population_spec(const io::DeckTable& t) {
   using Dim = math::units::Dimension;
   PopulationSpec s;
@@ -56,21 +72,7 @@ PopulationSpec read_population_spec(const io::DeckTable& t) {
   }
   if (s.sizes.empty())
     throw t.error("size", "the gradation needs at least one [[population.size]]");
-  // Proportions per group, or `group = "..."`: every clump from one group (a sweep's choice axis).
-  if (t.has("group") == t.has("angularity"))
-    throw t.error("angularity", "give either an angularity table (proportion per AI group) or "
-                                "group = \"...\" (every clump from one group)");
-  if (t.has("group")) {
-    const std::string name = t.string("group");
-    const auto g = std::find_if(ai_groups.begin(), ai_groups.end(),
-                                [&](const AiGroup& a) { return name == a.name; });
-    if (g == ai_groups.end())
-      throw t.error("group", "unknown AI group '" + name +
-                                 "'; use 375-450, 450-525, 525-600, 600-675, >675");
-    s.group_proportions[g - ai_groups.begin()] = 1.0;
-  } else {
-    s.group_proportions = read_group_proportions(t.table("angularity"));
-  }
+  s.group_proportions = read_group_choice(t);
   s.max_attempts = static_cast<int>(t.integer_or("max_attempts", s.max_attempts));
   return s;
 }

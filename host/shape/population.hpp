@@ -54,6 +54,9 @@ struct Population {
 // proportion in [0, 1]; absent groups are 0. InputError naming the key for an unknown group, a
 // negative proportion or proportions not summing to 1 (within 1e-6).
 std::array<double, ai_groups.size()> read_group_proportions(const io::DeckTable& table);
+// A deck table's `angularity` table (read_group_proportions) or `group = "..."`: every clump
+// from one group (a sweep's choice axis over AI groups); exactly one of the two.
+std::array<double, ai_groups.size()> read_group_choice(const io::DeckTable& t);
 
 // The [population] table of a deck: seed, box = [x, y, z] lengths from the origin,
 // [[population.size]] with size and count, [population.angularity] or group = "450-525" (every
