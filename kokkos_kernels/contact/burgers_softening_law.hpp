@@ -14,6 +14,11 @@
 //
 // Bonded from setup (a zeroed row: stress-free) within the pair's bonding gap, holding in tension
 // at a gap, until U_p reaches U_pmax; then broken_bond.hpp's slip contact on the Maxwell springs.
+// A contact made after setup is aggregates meeting through the mastic without a bond: a mastic
+// film, the Burger's element in compression with Coulomb shear on it and no tension, stress-free
+// from its first touch and again after every separation. As the slip contact instead (linear
+// springs K_m, no viscosity) the contacts a compressed specimen gains form an elastic skeleton
+// that carries a rising load past ~5 % strain (docs/virtual-lab.md, "Post-peak").
 #include "kokkos_kernels/contact/broken_bond.hpp"
 #include "kokkos_kernels/contact/burgers_law.hpp"
 #include "kokkos_kernels/contact/displacement_softening_law.hpp"
@@ -51,6 +56,19 @@ struct BurgersSofteningLaw {
     }
   };
   static constexpr int state_size = State::size;
+  static constexpr double film = 2.0; // State::broken of a contact made after setup
+
+  // Bonds made at setup start stress-free; contacts made later are films (above).
+  static constexpr bool bonds = true;
+  MIXDEM_HOST_DEVICE static bool holds(const State& st, const Pair&) { return st.broken == 0.0; }
+  MIXDEM_HOST_DEVICE static void start_bonded(double* row, const Pair&, const ContactKinematics&) {
+    store(State{}, row);
+  }
+  MIXDEM_HOST_DEVICE static void start_unbonded(double* row, const Pair&) {
+    State st;
+    st.broken = film;
+    store(st, row);
+  }
   MIXDEM_HOST_DEVICE static State load(const double* s) { return State::load(s); }
   MIXDEM_HOST_DEVICE static void store(const State& st, double* s) { State::store(st, s); }
 
@@ -65,8 +83,39 @@ struct BurgersSofteningLaw {
     return BurgersLaw::critical_stiffness(burgers(p), ra, rb);
   }
 
+  // The mastic film: eq. (4.36) on the increment, the force clipped to no tension and the shear
+  // to Coulomb's mu F_n (eq. 4.10), the Kelvin displacement from the force carried (4.25).
+  MIXDEM_HOST_DEVICE static ContactForce film_force(State& st, const ContactKinematics& k,
+                                                    const Pair& p) {
+    if (!(k.overlap > 0.0)) { // apart: the next touch starts stress-free
+      st = State{};
+      st.broken = film;
+      return ContactForce{};
+    }
+    const BurgersStep sn = burgers_step(p.normal, k.dt);
+    const BurgersStep ss = burgers_step(p.shear, k.dt);
+    double fn = burgers_force(sn, normal_increment(k), st.kelvin_normal, st.normal_force);
+    fn = fn > 0.0 ? fn : 0.0;
+    carry_into_contact_plane(st.shear_force, k);
+    carry_into_contact_plane(st.kelvin_shear, k);
+    const math::Vec3 g_old = -st.shear_force;
+    math::Vec3 fs = -burgers_force(ss, shear_velocity(k) * k.dt, st.kelvin_shear, g_old);
+    const double limit = p.friction * fn, fs_magnitude = math::norm(fs);
+    if (fs_magnitude > limit) fs *= limit / fs_magnitude;
+    st.kelvin_normal = kelvin_displacement(sn, st.kelvin_normal, fn, st.normal_force);
+    st.kelvin_shear = kelvin_displacement(ss, st.kelvin_shear, -fs, g_old);
+    st.normal_force = fn;
+    st.shear_force = fs;
+    ContactForce out;
+    out.normal = fn;
+    out.force = fn * k.normal + fs;
+    out.stiffness = sn.a * sn.inverse_ca + ss.a * ss.inverse_ca;
+    return out;
+  }
+
   MIXDEM_HOST_DEVICE static ContactForce update(State& st, const ContactKinematics& k,
                                                 const Pair& p) {
+    if (st.broken == film) return film_force(st, k, p);
     if (st.broken != 0.0) {
       ContactForce out = broken_bond_force(st.shear_force, k, p.normal.maxwell_stiffness,
                                            p.shear.maxwell_stiffness, p.friction, p.after_break);

@@ -158,5 +158,40 @@ TEST(BurgersSofteningLaw, SofteningReturnsOnTheStepTangentInTensionAndInShear) {
   }
 }
 
+// A contact made after setup (start_unbonded) is a mastic film: pressed, the Burger's element
+// step for step; pulled apart, no tension, and stress-free again once the balls part; slid,
+// Coulomb's mu F_n on the film's force.
+TEST(BurgersSofteningLaw, AContactMadeAfterSetupIsAFilmWithoutTension) {
+  const Law::Pair p = pair();
+  double row[Law::state_size];
+  Law::start_unbonded(row, p);
+  Law::State st = Law::load(row);
+  EXPECT_FALSE(Law::holds(st, p));
+  BurgersLaw::State reference;
+  SingleContact c1 = contact(), c2 = contact();
+  const double v = 0.5 * p.tensile_strength / cm;
+  for (int n = 1; n <= 20000; ++n) {
+    const double fn = Law::update(st, c1.step(v * c1.dt, 0.0), p).normal;
+    ASSERT_NEAR(fn, BurgersLaw::update(reference, c2.step(v * c2.dt, 0.0), Law::burgers(p)).normal,
+                1e-12)
+        << n;
+  }
+  const double pressed = st.normal_force;
+  EXPECT_GT(pressed, 0.0);
+  double slid = 0.0;
+  for (int n = 0; n < 2000; ++n) { // a slide at the film's creeping force
+    const ContactForce out = Law::update(st, c1.step(0.0, 10.0 * v * c1.dt), p);
+    slid = math::norm(out.force - out.normal * math::Vec3{0, 0, 1});
+    ASSERT_LE(slid, p.friction * out.normal * (1.0 + 1e-12)) << n;
+  }
+  EXPECT_NEAR(slid, p.friction * st.normal_force, 1e-9 * pressed); // it slides
+  for (int n = 0; n < 40000; ++n) // pulled apart at the same speed, past the first touch
+    ASSERT_GE(Law::update(st, c1.step(-v * c1.dt, 0.0), p).normal, 0.0) << n;
+  EXPECT_LT(c1.overlap, 0.0);
+  EXPECT_EQ(st.normal_force, 0.0);
+  EXPECT_EQ(st.kelvin_normal, 0.0);
+  EXPECT_EQ(st.broken, Law::film);
+}
+
 } // namespace
 } // namespace mixdem::dem

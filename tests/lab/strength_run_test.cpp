@@ -99,3 +99,22 @@ TEST(StrengthRun, StrengthRisesWithRateAndMoreAtTheHigherTemperatureSlow) {
   EXPECT_NE(again.report.find("kept from an earlier run"), std::string::npos);
   EXPECT_EQ(again.results["results"], rows);
 }
+
+// Where the bonds break the load falls to half its peak (seed 9.7.1's stop): at 130 F and
+// 100 mm/min the peak is at 3.6 % strain and the load is down to half by ~7 % (measured 6.9 %).
+// Contacts the specimen gains are mastic films (burgers_softening_law.hpp); as elastic slip
+// contacts they jammed the column, the load rising past 5 % strain, and the stop was never met.
+TEST(StrengthRun, TheLoadFallsToHalfItsPeakWhereTheBondsBreakSlow) {
+  test::TempDir dir("strength_stop");
+  const std::string text = test::regex_replaced(test::tiny_deck_text("strength_tiny"),
+                                                "max_strain = 0.04[^\n]*", "max_strain = 0.1");
+  const lab::StrengthDeck d = lab::load_strength_deck(test::write_deck(dir, text));
+  const dem::Simulation specimen = tiny_specimen(dir, d);
+  const lab::StrengthResult r = lab::run_strength_condition(specimen, d, {kelvin_130f, 100.0});
+  EXPECT_TRUE(r.reached_stop);
+  EXPECT_LT(r.curve.strain.back(), 0.1);
+  EXPECT_GT(r.bonds_broken, 0);
+  const std::vector<double> stress = r.curve.stress();
+  EXPECT_LE(stress.back(), 0.5 * r.peak_stress);
+  EXPECT_GT(r.curve.strain.back(), r.strain_at_peak);
+}
