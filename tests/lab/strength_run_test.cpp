@@ -1,8 +1,8 @@
 // The strength test on the tiny specimen (tests/lab/data/strength_tiny.toml, 21 clumps):
 // quasi-static (inertial number well below 1e-3, a peak independent of the mass scaling) and the
 // seed's findings (9.7.5): the strength rises with the loading rate, and by more at the higher
-// temperature. The tiny column jams before its load falls to half the peak, so its tests stop at
-// max_strain (4 %).
+// temperature; and the stop at half the peak where the bonds break. At 10 mm/min no bond breaks
+// and the load stays up, so the grid stops at max_strain (4 %).
 #include "host/lab/specimen_run.hpp"
 #include "host/lab/strength_run.hpp"
 #include "tests/lab/lab_fixture.hpp"

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 using namespace mixdem;
 namespace fs = std::filesystem;
@@ -44,16 +46,20 @@ double metric(const nlohmann::json& record, std::size_t m) {
 
 } // namespace
 
-// Both tests on each case's specimen: |E*| and the strength at 100 F and 130 F of two AI
-// groups; the 130 F mastic is the weaker, so each specimen's 130 F peak is below its 100 F one.
+// Both tests on each case's specimen: |E*| and the strength at 100 F and 130 F of one AI group
+// and two specimen seeds; the 130 F mastic is the weaker, so each specimen's 130 F peak is below
+// its 100 F one. Metrics are the table's columns in alphabetical order: e_star_mpa_70f_1hz,
+// peak_stress_kpa_100f, peak_stress_kpa_130f, phase_angle_deg_70f_1hz.
 TEST(StudySweep, AngularityRunsBothTestsOnEachSpecimenSlow) {
   test::TempDir dir("study_angularity");
   const Study s = run_study(dir, "study_angularity_tiny");
   ASSERT_EQ(s.cases.size(), 2u);
+  std::vector<double> e_star;
   for (const auto& [name, r] : s.cases.items()) {
-    EXPECT_GT(metric(r, 0), 0.0) << name; // |E*|
-    EXPECT_GT(metric(r, 3), 0.0) << name;
-    EXPECT_LT(metric(r, 3), metric(r, 2)) << name;
+    e_star.push_back(metric(r, 0));
+    EXPECT_GT(metric(r, 0), 0.0) << name;
+    EXPECT_GT(metric(r, 2), 0.0) << name;
+    EXPECT_LT(metric(r, 2), metric(r, 1)) << name;
     const fs::path c = fs::path(dir.file("out")) / "cases" / name;
     for (const char* f : {"stdout_emod.json", "stdout_strength.json", "emod/specimen/checkpoint.h5",
                           "strength/curve_130F_100mm_min.csv"})
@@ -61,10 +67,13 @@ TEST(StudySweep, AngularityRunsBothTestsOnEachSpecimenSlow) {
   }
   const nlohmann::json summary = nlohmann::json::parse(test::slurp(dir.file("out/summary.json")));
   const nlohmann::json& groups = summary["axes"][0]["levels"];
-  ASSERT_EQ(groups.size(), 2u);
+  ASSERT_EQ(groups.size(), 1u);
   EXPECT_EQ(groups[0]["level"], "375-450");
-  EXPECT_EQ(groups[0]["count"], 1);
-  EXPECT_TRUE(groups[0]["metrics"]["e_star_mpa_70f_1hz"].contains("mean"));
+  EXPECT_EQ(groups[0]["count"], 2);
+  const nlohmann::json& e = groups[0]["metrics"]["e_star_mpa_70f_1hz"];
+  EXPECT_NEAR(e["mean"].get<double>(), 0.5 * (e_star[0] + e_star[1]), 1e-9 * e_star[0]);
+  EXPECT_NEAR(e["std"].get<double>(), std::fabs(e_star[0] - e_star[1]) / std::sqrt(2.0),
+              1e-9 * e_star[0]);
   EXPECT_NE(s.csv.find("specimen.clumps.group"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir.file("out/plots/peak_stress_kpa_100f_vs_specimen.seed.svg")));
 }
