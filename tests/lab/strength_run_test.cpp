@@ -1,8 +1,8 @@
 // The strength test on the tiny specimen (tests/lab/data/strength_tiny.toml, 21 clumps):
 // quasi-static (inertial number well below 1e-3, a peak independent of the mass scaling) and the
 // seed's findings (9.7.5): the strength rises with the loading rate, and by more at the higher
-// temperature. The tiny column jams before its load falls to half the peak, so its tests stop at
-// max_strain (4 %).
+// temperature; and the stop at half the peak where the bonds break. At 10 mm/min no bond breaks
+// and the load stays up, so the grid stops at max_strain (4 %).
 #include "host/lab/specimen_run.hpp"
 #include "host/lab/strength_run.hpp"
 #include "tests/lab/lab_fixture.hpp"
@@ -98,4 +98,23 @@ TEST(StrengthRun, StrengthRisesWithRateAndMoreAtTheHigherTemperatureSlow) {
   const lab::StrengthRun again = lab::run_strength(d, o);
   EXPECT_NE(again.report.find("kept from an earlier run"), std::string::npos);
   EXPECT_EQ(again.results["results"], rows);
+}
+
+// Where the bonds break the load falls to half its peak (seed 9.7.1's stop): at 130 F and
+// 100 mm/min the peak is at 3.6 % strain and the load is down to half by ~7 % (measured 6.9 %).
+// Contacts the specimen gains are mastic films (burgers_softening_law.hpp); as elastic slip
+// contacts they jammed the column, the load rising past 5 % strain, and the stop was never met.
+TEST(StrengthRun, TheLoadFallsToHalfItsPeakWhereTheBondsBreakSlow) {
+  test::TempDir dir("strength_stop");
+  const std::string text = test::regex_replaced(test::tiny_deck_text("strength_tiny"),
+                                                "max_strain = 0.04[^\n]*", "max_strain = 0.1");
+  const lab::StrengthDeck d = lab::load_strength_deck(test::write_deck(dir, text));
+  const dem::Simulation specimen = tiny_specimen(dir, d);
+  const lab::StrengthResult r = lab::run_strength_condition(specimen, d, {kelvin_130f, 100.0});
+  EXPECT_TRUE(r.reached_stop);
+  EXPECT_LT(r.curve.strain.back(), 0.1);
+  EXPECT_GT(r.bonds_broken, 0);
+  const std::vector<double> stress = r.curve.stress();
+  EXPECT_LE(stress.back(), 0.5 * r.peak_stress);
+  EXPECT_GT(r.curve.strain.back(), r.strain_at_peak);
 }
