@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace mixdem::lab {
 
@@ -47,11 +48,45 @@ dem::Model specimen_model(const SpecimenDeck& deck, const PolygonPrism& prism, d
   return m;
 }
 
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Where the generation's time goes: seconds and cycles per stage, a line per stage on stderr
+// with the progress option, and one every 30 s inside the long ones.
+class StageClock {
+public:
+  StageClock(const dem::Simulation& sim, bool progress, Clock::time_point start)
+      : m_sim(sim), m_progress(progress), m_start(start), m_stage(start), m_shown(start) {}
+  void tick(const char* stage, const std::string& state) {
+    if (!m_progress || seconds_since(m_shown) < 30.0) return;
+    m_shown = Clock::now();
+    std::fprintf(stderr, "specimen: %s, cycle %ld, %s, %.0f s\n", stage, m_sim.cycle_count(),
+                 state.c_str(), seconds_since(m_start));
+  }
+  void done(const std::string& stage, const std::string& state) {
+    const double s = seconds_since(m_stage);
+    m_seconds[stage] = m_seconds.value(stage, 0.0) + s;
+    if (m_progress)
+      std::fprintf(stderr, "specimen: %s done in %.1f s (cycle %ld), %s\n", stage.c_str(), s,
+                   m_sim.cycle_count(), state.c_str());
+    m_stage = Clock::now();
+  }
+  const nlohmann::json& seconds() const { return m_seconds; }
+
+private:
+  const dem::Simulation& m_sim;
+  bool m_progress;
+  Clock::time_point m_start, m_stage, m_shown;
+  nlohmann::json m_seconds = nlohmann::json::object();
+};
+
 // Moves the top platen to `height` at `speed` (m/s), in chunks of the check interval, the last
 // one landing on it exactly; the platen stress above max_compaction_stress means the clumps have
 // jammed short of the target.
 void drive_platen(dem::Simulation& sim, const SpecimenSpec& s, const PolygonPrism& prism,
-                  double height, double speed, double coarse_volume, double mastic_ratio) {
+                  double height, double speed, double coarse_volume, double mastic_ratio,
+                  StageClock& clock) {
   for (;;) {
     const double gap = platen_gap(sim);
     const double left = gap - height;
@@ -65,6 +100,8 @@ void drive_platen(dem::Simulation& sim, const SpecimenSpec& s, const PolygonPris
     sim.set_wall_velocity(top_platen, {0, 0, -v});
     sim.cycle(n);
     const double stress = std::fabs(sim.wall_forces()[top_platen].z) / prism.area();
+    clock.tick("compaction", fmt::format("platen gap {:.2f} mm to {:.2f} mm, {:.3g} kPa",
+                                         platen_gap(sim) * 1e3, height * 1e3, stress * 1e-3));
     if (stress > s.max_compaction_stress) {
       sim.set_wall_velocity(top_platen, {0, 0, 0});
       const AirVoids a = measure_air_voids(sim, prism, coarse_volume, mastic_ratio);
@@ -77,10 +114,6 @@ void drive_platen(dem::Simulation& sim, const SpecimenSpec& s, const PolygonPris
     }
   }
   sim.set_wall_velocity(top_platen, {0, 0, 0});
-}
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
 } // namespace
@@ -147,6 +180,9 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   const double coarse = dem::solid_volume(model, particles);
 
   dem::Simulation sim(model, particles);
+  StageClock clock(sim, options.progress, start);
+  clock.done("placement", fmt::format("{} clumps, loose column {:.1f} mm, dt {:.3g} s",
+                                      particles.clumps.size(), column * 1e3, sim.time_step()));
   const double speed =
       (column - s.height) / (static_cast<double>(s.compaction_cycles) * sim.time_step());
   AirVoids a;
@@ -154,10 +190,16 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   try {
     double height = volume_for_air_voids(coarse, ratio, s.target_air_voids) / prism.area();
     for (;;) {
-      drive_platen(sim, s, prism, height, speed, coarse, ratio);
+      drive_platen(sim, s, prism, height, speed, coarse, ratio, clock);
+      clock.done("compaction",
+                 fmt::format("pass {}, platen gap {:.3f} mm", passes + 1, platen_gap(sim) * 1e3));
       sim.cycle(s.settle_cycles);
+      clock.done("settling", fmt::format("pass {}", passes + 1));
       a = measure_air_voids(sim, prism, coarse, ratio);
       ++passes;
+      clock.done("measurement",
+                 fmt::format("pass {}, air voids {:.2f} % (nominal {:.2f} %)", passes,
+                             100.0 * a.air_voids, 100.0 * a.air_voids_nominal));
       if (std::fabs(a.air_voids - s.target_air_voids) <= 0.5 * s.air_voids_tolerance) break;
       if (passes == max_passes) break;
       // The coarse volume the lattice finds stays; the height moves to where it and the mastic
@@ -219,6 +261,7 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
   for (const shape::SizeClass& c : source.population.sizes)
     j["size_classes"].push_back({{"size_m", c.size}, {"clumps", c.count}});
   j["cycles"] = sim.cycle_count();
+  j["stage_seconds"] = clock.seconds();
   j["time_step_s"] = sim.time_step();
   j["particle_steps_per_s"] = static_cast<double>(final_particles.size()) *
                               static_cast<double>(sim.cycle_count()) / std::max(run_s, 1e-9);
@@ -240,6 +283,12 @@ SpecimenResult run_specimen(const SpecimenDeck& deck, const SpecimenRunOptions& 
                    100.0 * a.air_voids_nominal, 100.0 * a.coarse_solid_fraction, ratio);
   t += fmt::format("{} cycles, {} compaction passes, top platen {:.4g} kPa\n", sim.cycle_count(),
                    passes, j["top_platen_stress_pa"].get<double>() * 1e-3);
+  t +=
+      fmt::format("time: placement {:.1f} s, compaction {:.1f} s, settling {:.1f} s, air-voids "
+                  "measurement {:.1f} s; {:.3g} particle-steps/s\n",
+                  clock.seconds().value("placement", 0.0), clock.seconds().value("compaction", 0.0),
+                  clock.seconds().value("settling", 0.0), clock.seconds().value("measurement", 0.0),
+                  j["particle_steps_per_s"].get<double>());
   t += fmt::format("outputs in {}\n", dir.string());
   return out;
 }

@@ -19,6 +19,7 @@ constexpr std::size_t bottom_platen = 0, top_platen = 1, first_side_wall = 2;
 
 struct SpecimenRunOptions {
   std::string output_directory; // overrides the deck's [output] directory when set
+  bool progress = false;        // a line per stage on stderr (where the time goes)
 };
 
 struct SpecimenResult {

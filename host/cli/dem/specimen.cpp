@@ -14,6 +14,7 @@ namespace {
 struct SpecimenOptions {
   std::string deck;
   std::string output;
+  bool quiet = false;
 };
 } // namespace
 
@@ -26,11 +27,13 @@ Command register_specimen(Subcommand app) {
   auto opts = std::make_shared<SpecimenOptions>();
   sub.add_option("deck", opts->deck, "Specimen or emod deck (TOML)").required();
   sub.add_option("--output", opts->output, "Output folder (default: the deck's [output])");
+  sub.add_flag("--quiet", opts->quiet, "No progress lines on stderr");
   return {sub, [opts](const CliContext& ctx) {
             const lab::SpecimenDeck deck = lab::load_any_specimen_deck(opts->deck);
             dem::ensure_kokkos_initialized();
             lab::SpecimenRunOptions o;
             o.output_directory = opts->output;
+            o.progress = !opts->quiet;
             const lab::SpecimenResult r = lab::run_specimen(deck, o);
             print_result(ctx.json, r.results, r.report);
             return 0;
