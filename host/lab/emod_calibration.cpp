@@ -29,6 +29,16 @@ double miss(const Residual& r, const CalibrationOptions& o) {
                   std::fabs(r.phase_deg) / o.phase_tolerance_deg);
 }
 
+// The eight Burger's parameters of a pair by their deck names (const or not).
+template <class Pair, class F> void each_parameter(Pair& p, F f) {
+  for (auto [e, d] : {std::pair{&p.normal, "normal"}, std::pair{&p.shear, "shear"}}) {
+    f(fmt::format("maxwell_{}_stiffness", d), e->maxwell_stiffness);
+    f(fmt::format("maxwell_{}_viscosity", d), e->maxwell_viscosity);
+    f(fmt::format("kelvin_{}_stiffness", d), e->kelvin_stiffness);
+    f(fmt::format("kelvin_{}_viscosity", d), e->kelvin_viscosity);
+  }
+}
+
 double mean_pebble_radius(const dem::Simulation& s) {
   const dem::ParticleSet p = s.particles();
   double r = 0.0;
@@ -151,13 +161,9 @@ std::string calibrated_toml(const std::vector<TemperatureCalibration>& cs, doubl
                      c.target.e_star * 1e-6, c.target.phase_angle_deg, last.e_star * 1e-6,
                      last.phase_deg, c.tests.size(), c.converged ? "" : " (not converged)",
                      std::round(math::units::c_to_f(c.temperature_k - 273.15) * 100.0) / 100.0);
-    for (auto [e, d] :
-         {std::pair{&c.calibrated.normal, "normal"}, std::pair{&c.calibrated.shear, "shear"}}) {
-      t += fmt::format("maxwell_{}_stiffness = {:.9g}\n", d, e->maxwell_stiffness);
-      t += fmt::format("maxwell_{}_viscosity = {:.9g}\n", d, e->maxwell_viscosity);
-      t += fmt::format("kelvin_{}_stiffness = {:.9g}\n", d, e->kelvin_stiffness);
-      t += fmt::format("kelvin_{}_viscosity = {:.9g}\n", d, e->kelvin_viscosity);
-    }
+    each_parameter(c.calibrated, [&](const std::string& key, double v) {
+      t += fmt::format("{} = {:.9g}\n", key, v);
+    });
   }
   return t;
 }
@@ -178,8 +184,12 @@ nlohmann::json calibration_json(const TemperatureCalibration& c) {
                      {"macro_e_star_mpa", p.e_star * 1e-6},
                      {"macro_phase_angle_deg", p.phase_angle_deg}});
   }
+  nlohmann::json calibrated = nlohmann::json::object();
+  each_parameter(c.calibrated, [&](const std::string& key, double v) { calibrated[key] = v; });
   return {{"temperature_f", math::units::c_to_f(c.temperature_k - 273.15)},
           {"calibration_frequency_hz", c.target.frequency_hz},
+          {"best_test", c.best},
+          {"calibrated_parameters", calibrated},
           {"measured_e_star_mpa", c.target.e_star * 1e-6},
           {"measured_phase_angle_deg", c.target.phase_angle_deg},
           {"converged", c.converged},
@@ -190,6 +200,27 @@ nlohmann::json calibration_json(const TemperatureCalibration& c) {
             {"kelvin_stiffness_mpa", c.macro.kelvin_stiffness * 1e-6},
             {"kelvin_viscosity_mpa_s", c.macro.kelvin_viscosity * 1e-6}}},
           {"macro_predictions", macro}};
+}
+
+TemperatureCalibration calibration_from_json(const nlohmann::json& row) {
+  TemperatureCalibration c;
+  c.temperature_k = math::units::f_to_c(row.at("temperature_f").get<double>()) + 273.15;
+  c.target = {row.at("calibration_frequency_hz").get<double>(),
+              row.at("measured_e_star_mpa").get<double>() * 1e6,
+              row.at("measured_phase_angle_deg").get<double>()};
+  for (const nlohmann::json& t : row.at("tests"))
+    c.tests.push_back(
+        {t.at("stiffness_factor").get<double>(), t.at("relaxation_factor").get<double>(),
+         t.at("e_star_mpa").get<double>() * 1e6, t.at("phase_angle_deg").get<double>()});
+  c.best = row.at("best_test").get<std::size_t>();
+  if (c.best >= c.tests.size())
+    throw InputError("best_test",
+                     fmt::format("{} is not one of the {} tests", c.best, c.tests.size()));
+  c.converged = row.at("converged").get<bool>();
+  const nlohmann::json& p = row.at("calibrated_parameters");
+  each_parameter(c.calibrated,
+                 [&](const std::string& key, double& v) { v = p.at(key).get<double>(); });
+  return c;
 }
 
 } // namespace mixdem::lab

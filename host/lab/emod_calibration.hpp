@@ -59,6 +59,10 @@ TemperatureCalibration calibrate_temperature(const dem::Simulation& specimen, co
 // The calibrated [[emod.temperature]] tables as the emod decks read them ([emod] parameters).
 std::string calibrated_toml(const std::vector<TemperatureCalibration>& c, double calibration_hz);
 
+// A temperature's row of calibration.json: the tests, the macro body's predictions and the
+// calibrated parameters (`calibrated_parameters`, SI), from which calibration_from_json gives back
+// what calibrated_toml needs (a later run keeps the temperatures it does not calibrate again).
 nlohmann::json calibration_json(const TemperatureCalibration& c);
+TemperatureCalibration calibration_from_json(const nlohmann::json& row);
 
 } // namespace mixdem::lab

@@ -86,6 +86,10 @@ EmodDeck load_emod_deck(const std::string& path) {
   e.time_scale = t.optional_number("time_scale");
   if (e.time_scale && !(*e.time_scale >= 1.0 && *e.time_scale <= 1e9))
     throw t.error("time_scale", fmt::format("must lie in [1, 1e9], got {:g}", *e.time_scale));
+  e.time_step_safety = t.optional_number("time_step_safety");
+  if (e.time_step_safety && !(*e.time_step_safety > 0.0 && *e.time_step_safety <= 1.0))
+    throw t.error("time_step_safety",
+                  fmt::format("must lie in (0, 1], got {:g}", *e.time_step_safety));
   e.aggregate_modulus = t.quantity_or("aggregate_modulus", Dim::Pressure, e.aggregate_modulus);
   if (!(e.aggregate_modulus > 0.0 && e.aggregate_modulus <= 1e12))
     throw t.error("aggregate_modulus",

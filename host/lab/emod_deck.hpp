@@ -32,6 +32,9 @@ struct EmodSpec {
   // s f stays below the specimen's first axial natural frequency over this margin.
   double quasi_static_margin = 50.0;
   std::optional<double> time_scale; // fixed s instead of the automatic one
+  // The test's time step over the critical one (the [model]'s, which the compaction uses, when
+  // absent): the undamped test holds at 0.4 (docs/virtual-lab.md, "Cost").
+  std::optional<double> time_step_safety;
   std::optional<int> side_material; // replaces the mould's side walls in the test (confinement)
   // Aggregate-wall contacts in the test are PFC linear springs of the aggregate's and the wall's
   // moduli (seed 4.4.2: aggregate 30 GPa), stiff beside the mastic so the platens add no

@@ -87,8 +87,10 @@ dem::Model test_model(const dem::Model& specimen, int aggregate, const dem::Burg
                                             e.aggregate_modulus, r_mean);
     wall_laws.push_back(spring);
   }
-  return loading_model(specimen, aggregate, mastic, walls, e.side_material, e.aggregate_modulus,
-                       wall_laws);
+  dem::Model m = loading_model(specimen, aggregate, mastic, walls, e.side_material,
+                               e.aggregate_modulus, wall_laws);
+  if (e.time_step_safety) m.time_step_safety = *e.time_step_safety;
+  return m;
 }
 
 // First axial mode of the specimen as a bar between its platens, c / (2 H), c = sqrt(E / rho) with

@@ -1,6 +1,7 @@
 #include "host/lab/emod_calibration.hpp"
 #include "host/lab/emod_run.hpp"
 #include "host/lab/loading_model.hpp"
+#include "math/error.hpp"
 #include "tests/lab/lab_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -61,4 +62,27 @@ TEST(EmodCalibration, ReachesTheOneHertzPointOnTheTinySpecimenSlow) {
   const dem::BurgersLaw::Pair& read = lab::mastic_at(again.emod, kelvin_70f, "t").burgers;
   EXPECT_NEAR(read.normal.maxwell_stiffness / c.calibrated.normal.maxwell_stiffness, 1.0, 1e-8);
   EXPECT_NEAR(read.shear.kelvin_viscosity / c.calibrated.shear.kelvin_viscosity, 1.0, 1e-8);
+}
+
+// calibration.json's row gives back what calibration.toml is written from, so a later run keeps
+// the temperatures it does not calibrate again.
+TEST(EmodCalibration, AJsonRowGivesBackItsParameterTable) {
+  lab::TemperatureCalibration c;
+  c.temperature_k = kelvin_70f;
+  c.target = {1.0, 1465e6, 36.3};
+  c.measured = {c.target};
+  c.macro = {100e6, 50e6, 20e6, 4e6};
+  c.calibrated.normal = {1.5e7, 2.5e6, 6.5e6, 5.5e5};
+  c.calibrated.shear = {1.0e7, 1.5e6, 4.5e6, 3.5e5};
+  c.tests = {{1.0, 1.0, 500e6, 38.2}, {9.5, 0.27, 1489e6, 36.19}, {9.0, 0.3, 1400e6, 37.0}};
+  c.best = 1;
+  c.converged = true;
+  const lab::TemperatureCalibration back = lab::calibration_from_json(lab::calibration_json(c));
+  EXPECT_NEAR(back.temperature_k, kelvin_70f, 1e-9);
+  EXPECT_EQ(back.best, 1u);
+  EXPECT_EQ(back.tests.size(), 3u);
+  EXPECT_EQ(lab::calibrated_toml({back}, 1.0), lab::calibrated_toml({c}, 1.0));
+  nlohmann::json bad = lab::calibration_json(c);
+  bad["best_test"] = 3;
+  EXPECT_THROW(lab::calibration_from_json(bad), InputError);
 }

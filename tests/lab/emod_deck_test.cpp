@@ -54,3 +54,14 @@ TEST(EmodDeck, BadCycleCountsAreRefusedNamingTheKey) {
   EXPECT_NE(off_grid.find("emod.cycle_counts"), std::string::npos) << off_grid;
   EXPECT_NE(off_grid.find("2 Hz"), std::string::npos) << off_grid;
 }
+
+TEST(EmodDeck, TheTestsStepSafetyIsItsOwnAndBoundedNamingTheKey) {
+  test::TempDir dir("emod_deck_step_safety");
+  EXPECT_FALSE(deck_with(dir, "").emod.time_step_safety.has_value()); // the [model]'s then
+  EXPECT_DOUBLE_EQ(*deck_with(dir, "time_step_safety = 0.4").emod.time_step_safety, 0.4);
+  for (const char* bad : {"time_step_safety = 0.0", "time_step_safety = 1.5",
+                          "time_step_safety = -0.2", "time_step_safety = nan"}) {
+    const std::string why = refusal(dir, bad);
+    EXPECT_NE(why.find("time_step_safety"), std::string::npos) << bad << ": " << why;
+  }
+}

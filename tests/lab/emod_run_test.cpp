@@ -15,10 +15,12 @@ namespace {
 
 constexpr double kelvin_70f = (70.0 - 32.0) / 1.8 + 273.15;
 
-lab::ConditionResult run_at(const test::TempDir& dir, const dem::Simulation& specimen, double s) {
-  const std::string text =
-      test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
-                           "side_material = \"membrane\"\ntime_scale = " + std::to_string(s));
+// The tiny deck at time scale s, with `extra` [emod] keys.
+lab::ConditionResult run_at(const test::TempDir& dir, const dem::Simulation& specimen, double s,
+                            const std::string& extra = "") {
+  const std::string text = test::regex_replaced(
+      test::tiny_deck_text(), "side_material = \"membrane\"",
+      "side_material = \"membrane\"\ntime_scale = " + std::to_string(s) + "\n" + extra);
   const lab::EmodDeck d = lab::load_emod_deck(test::write_deck(dir, text));
   return lab::run_condition(specimen, d, {kelvin_70f, 10.0});
 }
@@ -44,6 +46,14 @@ TEST(EmodRun, HalvingTheTimeScaleChangesTheModulusByLessThanOnePercentSlow) {
   // The imposed amplitude comes back from the platen gap.
   EXPECT_NEAR(b.analysis.strain_amplitude, 100e-6, 2e-6);
   EXPECT_DOUBLE_EQ(b.time_scale, 10.0);
+  // The undamped test at twice the step ([emod] time_step_safety 0.4 against the [model]'s 0.2):
+  // the central-difference error is second order in dt, so the result moves by far less than
+  // the 1 % the time scale is held to (measured 0.02 %).
+  const lab::ConditionResult c = run_at(dir, specimen, 10.0, "time_step_safety = 0.4");
+  EXPECT_DOUBLE_EQ(c.time_step / b.time_step, 2.0);
+  EXPECT_NEAR(c.analysis.fit.e_star / b.analysis.fit.e_star, 1.0, 0.005);
+  EXPECT_NEAR(c.analysis.fit.phase_deg, b.analysis.fit.phase_deg, 0.2);
+  EXPECT_LT(c.kinetic_to_strain_energy, 1e-3);
   // Seating: the test starts from the deck's seating stress (10 kPa, the servo's target; 10 %
   // for the servo's last chunk), not from a compaction prestress, so the mean stress over the
   // test stays within the seating stress plus a few stress amplitudes of the haversine.

@@ -17,7 +17,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
 
 namespace mixdem::cli {
@@ -49,6 +51,38 @@ std::vector<std::vector<contact::DynamicModulus>> measured_at(const std::string&
     if (out.back().empty())
       throw InputError("--temperature",
                        fmt::format("no measurements at {:g}F in {}", lab::fahrenheit(k), path));
+  }
+  return out;
+}
+
+using Calibrated = std::pair<lab::TemperatureCalibration, nlohmann::json>; // and its json row
+
+// The temperatures an earlier run in `dir` calibrated against the same data at the same
+// frequency, less those this run calibrates again: a grid calibrated one temperature at a time
+// keeps them in calibration.toml and calibration.json.
+std::vector<Calibrated> earlier_calibrations(const std::filesystem::path& dir,
+                                             const std::string& data, double frequency_hz,
+                                             const std::vector<double>& temps) {
+  std::vector<Calibrated> out;
+  const std::filesystem::path file = dir / "calibration.json";
+  if (!std::filesystem::exists(file)) return out;
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  try {
+    if (j.is_discarded()) throw std::runtime_error("not JSON");
+    if (j.at("calibration_data") != data || j.at("calibration_frequency_hz") != frequency_hz)
+      return out; // another calibration: this run replaces it
+    for (const nlohmann::json& row : j.at("temperatures")) {
+      lab::TemperatureCalibration c = lab::calibration_from_json(row);
+      if (std::none_of(temps.begin(), temps.end(),
+                       [&](double t) { return std::fabs(t - c.temperature_k) < 0.01; }))
+        out.emplace_back(std::move(c), row);
+    }
+  } catch (const std::exception& e) {
+    throw InputError("output.directory",
+                     fmt::format("cannot read the earlier calibration '{}' ({}): delete it to "
+                                 "start afresh",
+                                 file.string(), e.what()));
   }
   return out;
 }
@@ -85,9 +119,9 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
   co.max_tests = o.max_tests;
   const std::filesystem::path dir = lab::specimen_output_directory(deck.specimen, {o.output});
   dem::ensure_kokkos_initialized();
+  std::vector<Calibrated> done = earlier_calibrations(dir, data, o.calibration_hz, temps);
   const lab::TestSpecimen made = lab::test_specimen(deck.specimen, dir);
   const dem::Simulation& specimen = made.simulation;
-  std::vector<lab::TemperatureCalibration> done;
   nlohmann::json j;
   j["deck_file"] = deck.specimen.file;
   j["calibration_data"] = data;
@@ -95,9 +129,12 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
   j["parameters_file"] = (dir / "calibration.toml").string();
   j["temperatures"] = nlohmann::json::array();
   std::string text;
+  for (const Calibrated& c : done)
+    text +=
+        fmt::format("{:g}F: kept from an earlier run\n", lab::fahrenheit(c.first.temperature_k));
   for (std::size_t i = 0; i < temps.size(); ++i) {
-    done.push_back(lab::calibrate_temperature(specimen, deck, temps[i], measured[i], co));
-    const lab::TemperatureCalibration& c = done.back();
+    const lab::TemperatureCalibration c =
+        lab::calibrate_temperature(specimen, deck, temps[i], measured[i], co);
     nlohmann::json row = lab::calibration_json(c);
     text += fmt::format("{:g}F at {:g} Hz: measured {:.5g} MPa, {:.2f} deg\n",
                         lab::fahrenheit(c.temperature_k), o.calibration_hz, c.target.e_star * 1e-6,
@@ -139,10 +176,20 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
       text += "\n";
       row["predictions"].push_back(p);
     }
-    j["temperatures"].push_back(row);
-    // Written after each temperature: a stopped run keeps what it calibrated.
+    done.emplace_back(c, row);
+    // Written after each temperature, in temperature order: a stopped run keeps what it
+    // calibrated, and the next one what both did.
+    std::sort(done.begin(), done.end(), [](const Calibrated& a, const Calibrated& b) {
+      return a.first.temperature_k < b.first.temperature_k;
+    });
+    std::vector<lab::TemperatureCalibration> tables;
+    j["temperatures"] = nlohmann::json::array();
+    for (const Calibrated& d : done) {
+      tables.push_back(d.first);
+      j["temperatures"].push_back(d.second);
+    }
     io::write_file_atomically((dir / "calibration.toml").string(),
-                              lab::calibrated_toml(done, o.calibration_hz));
+                              lab::calibrated_toml(tables, o.calibration_hz));
     io::write_file_atomically((dir / "calibration.json").string(), j.dump(2) + "\n");
   }
   text += fmt::format("parameters in {} (read them with [emod] parameters = \"<path>\")\n",
