@@ -102,7 +102,8 @@ TemperatureCalibration calibrate_temperature(const dem::Simulation& specimen, co
   Residual last;
   for (int k = 0; k < o.max_tests; ++k) {
     mastic->burgers = scaled_burgers(c.start, std::exp(x[0]), std::exp(x[1]));
-    const ConditionResult r = run_condition(specimen, d, {temperature_k, o.frequency_hz});
+    const ConditionResult r =
+        run_condition(specimen, d, {temperature_k, o.frequency_hz}, o.progress);
     c.tests.push_back(
         {std::exp(x[0]), std::exp(x[1]), r.analysis.fit.e_star, r.analysis.fit.phase_deg});
     const Residual now = residual(r.analysis.fit.e_star, r.analysis.fit.phase_deg, c.target);

@@ -27,6 +27,7 @@ struct CalibrationOptions {
   int max_tests = 6;
   double modulus_tolerance = 0.03; // issue bar: 3 %
   double phase_tolerance_deg = 1.0;
+  bool progress = false; // run_condition's lines on stderr
 };
 
 struct CalibrationTest {

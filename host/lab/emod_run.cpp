@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace mixdem::lab {
 
@@ -104,7 +105,7 @@ double natural_frequency(const dem::Model& m, const dem::ParticleSet& p, double 
 // One test at time scale s (s = 0: the first estimate, from the instantaneous modulus K_mn / L
 // of eq. (9.7a), L = twice the mean pebble radius).
 ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& deck,
-                             const EmodCondition& c, double s) {
+                             const EmodCondition& c, double s, bool progress) {
   const EmodSpec& e = deck.emod;
   const MasticAtTemperature& mastic = mastic_at(e, c.temperature_k, "--temperature");
   const PolygonPrism prism = specimen_prism(deck.specimen.specimen);
@@ -177,6 +178,11 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
   const long samples = static_cast<long>(n.cycles) * e.samples_per_cycle;
   double ke_max = 0.0;
   const double analysis_from = (n.cycles - n.analysed) / f;
+  if (progress)
+    std::fprintf(stderr, "emod %s: s = %.4g, dt = %.3g s, %ld steps of %zu pebbles to go\n",
+                 label(c).c_str(), r.time_scale, sim.time_step(), samples * chunk,
+                 particles.size());
+  Clock::time_point shown = Clock::now();
   for (long k = 1; k <= samples; ++k) {
     const double t = static_cast<double>(k) * chunk_time;
     // Haversine strain, compressive throughout: eps0 (1 - cos omega t).
@@ -187,6 +193,12 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
     r.history.stress_top.push_back(top);
     r.history.stress_bottom.push_back(bottom);
     if (sim.time() - t0 >= analysis_from) ke_max = std::max(ke_max, sim.kinetic_energy());
+    if (progress && std::chrono::duration<double>(Clock::now() - shown).count() >= 30.0) {
+      shown = Clock::now();
+      std::fprintf(stderr, "emod %s: cycle %ld of %d, %.0f s\n", label(c).c_str(),
+                   1 + (k - 1) / e.samples_per_cycle, n.cycles,
+                   std::chrono::duration<double>(shown - start).count());
+    }
   }
   r.steps = sim.cycle_count();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -205,17 +217,17 @@ ConditionResult run_at_scale(const dem::Simulation& specimen, const EmodDeck& de
 } // namespace
 
 ConditionResult run_condition(const dem::Simulation& specimen, const EmodDeck& deck,
-                              const EmodCondition& c) {
+                              const EmodCondition& c, bool progress) {
   const EmodSpec& e = deck.emod;
-  if (e.time_scale) return run_at_scale(specimen, deck, c, *e.time_scale);
+  if (e.time_scale) return run_at_scale(specimen, deck, c, *e.time_scale, progress);
   // The contacts' stiffness overstates the packing's modulus, so the first s is too large: the
   // measured |E*| gives f_n again, and the test reruns while s falls by more than 10 %.
-  ConditionResult r = run_at_scale(specimen, deck, c, 0.0);
+  ConditionResult r = run_at_scale(specimen, deck, c, 0.0, progress);
   for (int k = 0; k < 3; ++k) {
     const double s =
         std::max(1.0, r.natural_frequency_hz / (e.quasi_static_margin * c.frequency_hz));
     if (s > 0.9 * r.time_scale) break;
-    r = run_at_scale(specimen, deck, c, s);
+    r = run_at_scale(specimen, deck, c, s, progress);
   }
   return r;
 }
@@ -318,7 +330,7 @@ EmodResult run_emod(const EmodDeck& deck, const EmodRunOptions& options) {
       report += label(c) + ": kept from an earlier run\n";
       continue;
     }
-    const ConditionResult r = run_condition(made.simulation, deck, c);
+    const ConditionResult r = run_condition(made.simulation, deck, c, options.progress);
     write_history(dir / ("history_" + label(c) + ".h5"), r, deck.specimen.text);
     write_hysteresis(dir / ("hysteresis_" + label(c)), r);
     table.add(result_json(r));

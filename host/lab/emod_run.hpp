@@ -31,6 +31,7 @@ struct EmodCondition {
 struct EmodRunOptions {
   std::string output_directory;          // overrides the deck's [output] directory when set
   std::vector<EmodCondition> conditions; // empty: every temperature x frequency of the deck
+  bool progress = false;                 // a line per test and every 30 s on stderr
 };
 
 struct ConditionResult {
@@ -46,9 +47,10 @@ struct ConditionResult {
   LoadHistory history; // real (unscaled) time
 };
 
-// One condition on the specimen held by `specimen` (left unchanged).
+// One condition on the specimen held by `specimen` (left unchanged); with `progress`, the test's
+// time scale and step count, then its cycle every 30 s, on stderr.
 ConditionResult run_condition(const dem::Simulation& specimen, const EmodDeck& deck,
-                              const EmodCondition& condition);
+                              const EmodCondition& condition, bool progress = false);
 
 struct EmodResult {
   nlohmann::json results; // also <output>/results.json; "results" lists the conditions

@@ -54,6 +54,22 @@ TEST(EmodRun, HalvingTheTimeScaleChangesTheModulusByLessThanOnePercentSlow) {
   EXPECT_NEAR(c.analysis.fit.e_star / b.analysis.fit.e_star, 1.0, 0.005);
   EXPECT_NEAR(c.analysis.fit.phase_deg, b.analysis.fit.phase_deg, 0.2);
   EXPECT_LT(c.kinetic_to_strain_energy, 1e-3);
+  // The C-1 decks' automatic s at quasi_static_margin = 20 against twice the margin (half the
+  // s): a bar loaded from both ends at f has the quasi-static stiffness times x cot x, x = pi f
+  // / (2 f_n), i.e. 0.2 % softer at f_n / 20 and 0.05 % at f_n / 40 (measured 0.19 %).
+  const auto at_margin = [&](int m) {
+    const std::string text = test::regex_replaced(
+        test::tiny_deck_text(), "side_material = \"membrane\"",
+        "side_material = \"membrane\"\ntime_step_safety = 0.4\nquasi_static_margin = " +
+            std::to_string(m));
+    return lab::run_condition(specimen, lab::load_emod_deck(test::write_deck(dir, text)),
+                              {kelvin_70f, 10.0});
+  };
+  const lab::ConditionResult m20 = at_margin(20), m40 = at_margin(40);
+  EXPECT_NEAR(m20.time_scale / m40.time_scale, 2.0, 0.2);
+  EXPECT_NEAR(m20.analysis.fit.e_star / m40.analysis.fit.e_star, 1.0, 0.01);
+  EXPECT_NEAR(m20.analysis.fit.phase_deg, m40.analysis.fit.phase_deg, 0.5);
+  EXPECT_LT(m20.kinetic_to_strain_energy, 0.02);
   // Seating: the test starts from the deck's seating stress (10 kPa, the servo's target; 10 %
   // for the servo's last chunk), not from a compaction prestress, so the mean stress over the
   // test stays within the seating stress plus a few stress amplitudes of the haversine.

@@ -26,6 +26,7 @@ struct EmodOptions {
   std::string output;
   std::string temperatures;
   std::string frequencies;
+  bool quiet = false;
 };
 
 } // namespace
@@ -45,6 +46,7 @@ Command register_emod(Subcommand app) {
                  "Temperatures with their unit, comma-separated (default: every calibrated one)");
   sub.add_option("--frequency", opts->frequencies,
                  "Frequencies with their unit, comma-separated (default: the deck's)");
+  sub.add_flag("--quiet", opts->quiet, "No progress lines on stderr");
   const Command calibrate = register_emod_calibrate(sub);
   return {sub, [opts, calibrate](const CliContext& ctx) {
             if (calibrate.app.parsed()) return calibrate.run(ctx);
@@ -67,6 +69,7 @@ Command register_emod(Subcommand app) {
                                  fmt::format("must lie in (0, 1000] Hz, got {:g} Hz", f));
             lab::EmodRunOptions o;
             o.output_directory = opts->output;
+            o.progress = !opts->quiet;
             for (double t : temps)
               for (double f : freqs)
                 o.conditions.push_back({t, f});

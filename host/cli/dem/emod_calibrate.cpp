@@ -32,6 +32,7 @@ struct CalibrateOptions {
   std::string deck, data, output, temperatures, predict;
   double calibration_hz = 1.0;
   int max_tests = 6;
+  bool quiet = false;
 };
 
 // The rows of `path` at each temperature (temperature_f or _c, frequency_hz, e_star_<unit>,
@@ -117,6 +118,7 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
   lab::CalibrationOptions co;
   co.frequency_hz = o.calibration_hz;
   co.max_tests = o.max_tests;
+  co.progress = !o.quiet;
   const std::filesystem::path dir = lab::specimen_output_directory(deck.specimen, {o.output});
   dem::ensure_kokkos_initialized();
   std::vector<Calibrated> done = earlier_calibrations(dir, data, o.calibration_hz, temps);
@@ -155,7 +157,8 @@ int run_calibrate(const CalibrateOptions& o, const CliContext& ctx) {
     if (!found) calibrated.emod.temperatures.push_back({c.temperature_k, c.calibrated});
     row["predictions"] = nlohmann::json::array();
     for (double f : predict) {
-      const lab::ConditionResult r = lab::run_condition(specimen, calibrated, {c.temperature_k, f});
+      const lab::ConditionResult r =
+          lab::run_condition(specimen, calibrated, {c.temperature_k, f}, co.progress);
       const contact::DynamicModulus macro = contact::burgers_response(c.macro, f);
       nlohmann::json p{{"frequency_hz", f},
                        {"e_star_mpa", r.analysis.fit.e_star * 1e-6},
@@ -222,6 +225,7 @@ Command register_emod_calibrate(Subcommand emod) {
                  "Frequencies to predict after calibrating, with their unit, e.g. 25Hz,0.1Hz");
   sub.add_option("--max-tests", o->max_tests, "Virtual tests per temperature at most (6)");
   sub.add_option("--output", o->output, "Output folder (default: the deck's [output])");
+  sub.add_flag("--quiet", o->quiet, "No progress lines on stderr");
   return {sub, [o](const CliContext& ctx) { return run_calibrate(*o, ctx); }};
 }
 
