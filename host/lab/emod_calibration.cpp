@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mixdem::lab {
 
@@ -106,6 +107,10 @@ TemperatureCalibration calibrate_temperature(const dem::Simulation& specimen, co
         run_condition(specimen, d, {temperature_k, o.frequency_hz}, o.progress);
     c.tests.push_back(
         {std::exp(x[0]), std::exp(x[1]), r.analysis.fit.e_star, r.analysis.fit.phase_deg});
+    if (o.progress)
+      std::fprintf(stderr, "calibrate: test %d, a = %.5g, b = %.5g: %.5g MPa, %.2f deg\n", k + 1,
+                   std::exp(x[0]), std::exp(x[1]), r.analysis.fit.e_star * 1e-6,
+                   r.analysis.fit.phase_deg);
     const Residual now = residual(r.analysis.fit.e_star, r.analysis.fit.phase_deg, c.target);
     if (k == 0 || miss(now, o) < best_miss) {
       best_miss = miss(now, o);

@@ -1,4 +1,5 @@
 // The lab commands as a user runs them: bad input is exit 2 naming the key, with nothing written.
+#include "host/lab/emod_deck.hpp"
 #include "tests/lab/lab_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -82,4 +83,40 @@ TEST(LabCli, EmodRefusesASavedSpecimenOfAnotherDeckSlow) {
   EXPECT_NE(r.err.find("output.directory"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not made from this deck"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out + "/results.json"));
+}
+
+// One temperature at a time: a second run keeps the first one's temperature (same data, same
+// calibration frequency) in calibration.json and calibration.toml, in temperature order.
+TEST(LabCli, EmodCalibrateKeepsTheTemperaturesOfAnEarlierRunSlow) {
+  test::TempDir dir("lab_cli_calibrate_resume");
+  const std::string deck = test::write_deck(dir, test::tiny_deck_text());
+  const std::string out = dir.file("out");
+  const auto calibrate = [&](const std::string& t) {
+    return test::run_mixdem("emod calibrate '" + deck + "' --output '" + out + "' --temperature " +
+                            t + " --max-tests 1 --quiet --json");
+  };
+  const test::RunResult first = calibrate("70F");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const test::RunResult second = calibrate("40F");
+  ASSERT_EQ(second.status, 0) << second.err;
+  const nlohmann::json a = test::parse_json(first.out), b = test::parse_json(second.out);
+  ASSERT_EQ(b["temperatures"].size(), 2u);
+  EXPECT_NEAR(b["temperatures"][0]["temperature_f"].get<double>(), 40.0, 1e-9);
+  EXPECT_EQ(b["temperatures"][1], a["temperatures"][0]); // 70 F kept as the first run wrote it
+  // Both tables read back through [emod] parameters.
+  test::TempDir other_dir("lab_cli_calibrate_resume_read");
+  const std::string again = test::write_deck(
+      other_dir, test::regex_replaced(test::tiny_deck_text(), "side_material = \"membrane\"",
+                                      "side_material = \"membrane\"\nparameters = \"" + out +
+                                          "/calibration.toml\""));
+  const lab::EmodDeck read = lab::load_emod_deck(again);
+  EXPECT_EQ(read.emod.temperatures.size(), 2u);
+  // Against other measurements nothing is kept.
+  const std::string data = dir.file("table.csv");
+  fs::copy_file(std::string(MIXDEM_SOURCE_DIR) + "/inputs/mastercurve/table_9_3_estar.csv", data);
+  const test::RunResult other =
+      test::run_mixdem("emod calibrate '" + deck + "' --output '" + out +
+                       "' --temperature 40F --max-tests 1 --quiet --data '" + data + "' --json");
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_EQ(test::parse_json(other.out)["temperatures"].size(), 1u);
 }
