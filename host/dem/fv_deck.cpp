@@ -1,5 +1,7 @@
 #include "host/dem/fv_deck.hpp"
 
+#include "host/dem/fv_passes.hpp"
+
 #include "math/error.hpp"
 #include "mixdesign/gradation.hpp"
 #include "mixdesign/power_line.hpp"
@@ -172,6 +174,8 @@ FvDeck parse_fv_deck(const std::string& text, const std::string& name) {
                                                d.pack.limits.check_interval, ds.max_cycles));
     d.densify = ds;
   }
+  d.expand = read_expand_spec(fv, d.pack);
+  d.servo = read_servo_spec(fv, d.pack);
   d.table_name = fv.string_or("name", std::filesystem::path(name).stem().string());
   std::vector<mix::SievePassing> points;
   for (std::size_t i = 0; i < d.sieves_mm.size(); ++i)
@@ -184,6 +188,11 @@ FvDeck parse_fv_deck(const std::string& text, const std::string& name) {
   root.finish();
   read_stages(d, fv);
   check_stages_fit(d);
+  if (d.expand && expansion_lid_height(d) > d.pack.box.size.z)
+    throw InputError("fv.expand.porosity",
+                     fmt::format("at porosity {:g} the basic model fills the box to {:.4g} m, "
+                                 "above its {:.4g} m height",
+                                 d.expand->porosity, expansion_lid_height(d), d.pack.box.size.z));
   return d;
 }
 

@@ -4,6 +4,7 @@
 // an [fv] table that cuts the gradation into the stages of seed Figure 5-8 and says how a stage is
 // measured and how f_v below the finest simulated sieve is set. Every key is checked, and so is
 // whether each stage can be generated in the box, before anything runs.
+#include "host/dem/fv_protocol_spec.hpp"
 #include "host/dem/pack_deck_reader.hpp"
 #include "mixdesign/fv_table.hpp"
 
@@ -57,6 +58,8 @@ struct FvDeck {
   mix::GradationType gradation_type = mix::GradationType::Coarse;
   std::vector<FvStageSpec> stages;
   std::optional<DensifySpec> densify;
+  std::optional<ExpandSpec> expand; // the basic model only
+  std::optional<ServoSpec> servo;   // every stage
 };
 
 FvDeck load_fv_deck(const std::string& path);

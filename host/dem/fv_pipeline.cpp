@@ -1,6 +1,7 @@
 #include "host/dem/fv_pipeline.hpp"
 
 #include "host/dem/bed_surface.hpp"
+#include "host/dem/fv_passes.hpp"
 #include "host/dem/measurement.hpp"
 #include "host/dem/pack_run.hpp"
 #include "host/dem/particle_csv.hpp"
@@ -172,16 +173,27 @@ bool run_stages(const FvDeck& d, const fs::path& dir, int r, const FvRunOptions&
     s.particles.fractions.clear();
     s.particles.file = (stage_dir / "input.csv").string();
     s.output.directory = stage_dir.string();
+    const bool expand = k == 0 && d.expand;
     if (!fs::exists(*s.particles.file)) {
-      const ParticleSet input = stage_input(d, k, below, particle_seed * 1000 + k);
+      const std::uint64_t seed = particle_seed * 1000 + k;
+      const ParticleSet input = expand ? expansion_start(d, seed) : stage_input(d, k, below, seed);
       fs::create_directories(stage_dir);
       write_particle_csv(*s.particles.file, input,
-                         fmt::format("mixdem {} fv-dem stage {} ({}): the bed of stage {} and "
-                                     "the balls added above it",
-                                     version_string, k + 1, d.stages[k].label, k));
+                         fmt::format("mixdem {} fv-dem stage {} ({}): {}", version_string, k + 1,
+                                     d.stages[k].label,
+                                     expand ? "the balls at the start radii of [fv.expand]"
+                                            : fmt::format("the bed of stage {} and the balls "
+                                                          "added above it",
+                                                          k)));
     }
     const std::string name =
         fmt::format("stage {}/{} ({})", k + 1, d.stages.size(), d.stages[k].label);
+    nlohmann::json passes = nlohmann::json::object();
+    if (expand) {
+      const PassResult p = run_expand_pass(d, *s.particles.file, stage_dir / "expand", o.progress);
+      s.particles.file = p.particles_csv;
+      passes["expand"] = p.summary;
+    }
     if (d.densify) {
       PackDeck pre = s;
       pre.output.directory = (stage_dir / "densify").string();
@@ -192,8 +204,18 @@ bool run_stages(const FvDeck& d, const fs::path& dir, int r, const FvRunOptions&
       if (!run_piece(pre, name + ", densifying", o)) return false;
       s.particles.file = (stage_dir / "densify" / "particles.csv").string();
     }
+    if (d.servo) { // on the bed settled first: a lid cannot follow balls still falling
+      PackDeck pre = s;
+      pre.output.directory = (stage_dir / "servo" / "settle").string();
+      if (!run_piece(pre, name + ", settling before the servo", o)) return false;
+      const PassResult p = run_servo_pass(d, pre.output.directory + "/particles.csv",
+                                          stage_dir / "servo", o.progress);
+      s.particles.file = p.particles_csv;
+      passes["servo"] = p.summary;
+    }
     if (!run_piece(s, name, o)) return false;
     out.push_back(measure_stage(d, k, stage_dir, solid_before, below.size(), measure_seed));
+    out.back().row["passes"] = passes;
     solid_before = out.back().row["solid_volume_m3"].get<double>();
     below = read_particle_csv((stage_dir / "particles.csv").string(), d.pack.ball_material);
   }
