@@ -77,8 +77,6 @@ bool servo_lid(Simulation& sim, const FvDeck& d, const LidServo& s) {
     // Down (negative z) below the band, up above it.
     sim.set_wall_velocity(lid, {0.0, 0.0, now * step / sim.time_step()});
     sim.cycle(std::min(interval, end - sim.cycle_count()));
-    fprintf(stderr, "%ld z=%g s=%g step=%g side=%d\n", sim.cycle_count(), sim.walls()[lid].point.z,
-            stress, step, now);
     const double after = lid_stress(sim, d);
     held = sim.cycle_count() % d.pack.limits.check_interval == 0 &&
            std::fabs(after - s.stress) <= s.tolerance * s.stress &&

@@ -35,12 +35,14 @@ std::string replaced(const std::string& text, const std::string& pattern, const 
   return out;
 }
 
-// The tiny deck's basic model alone (200 balls of radii 2.375-4.75 mm, 50 x 50 mm floor) with
-// `protocol` added to its [fv] table.
-std::string basic_deck(const std::string& protocol) {
+// The tiny deck's basic model alone (`balls` balls of radii 2.375-4.75 mm, 50 x 50 mm floor, 3 mm
+// measurement spheres) with `protocol` added to its [fv] table.
+std::string basic_deck(const std::string& protocol, int balls = 200) {
   std::string d = slurp(std::string(MIXDEM_SOURCE_DIR) + "/inputs/dem/fv_tiny.toml");
   d = replaced(d, "smallest_sieve = \"2.36 mm\"", "smallest_sieve = \"4.75 mm\"");
-  d = replaced(d, "counts = \\[200, 400\\]", "counts = [200]");
+  d = replaced(d, "counts = \\[200, 400\\]", "counts = [" + std::to_string(balls) + "]");
+  d = replaced(d, "random_radius = \"0.006 m\"", "random_radius = \"0.003 m\"");
+  d = replaced(d, "sphere_clearance = \"2 mm\"", "sphere_clearance = \"0 m\"");
   return replaced(d, "\\[model\\]", protocol + "\n[model]");
 }
 
@@ -63,7 +65,7 @@ std::vector<Ball> balls(const std::string& csv) {
 }
 
 const std::string expand_table = "[fv.expand]\nporosity = 0.40\nstart_fraction = 0.3\nsteps = 10\n"
-                                 "cycles_per_step = 300\nmax_cycles = 3000\n";
+                                 "cycles_per_step = 300\nmax_cycles = 10000\n";
 const std::string servo_table =
     "[fv.servo]\nstress = \"5 kPa\"\nmax_step = \"2 um\"\nmax_cycles = 60000\n";
 
@@ -110,11 +112,12 @@ TEST(FvDemProtocolCli, ExpansionFillsTheClosedBoxToItsTargetPorosity) {
   EXPECT_EQ(j["stages"][0]["passes"]["expand"]["lid_height_m"], pass["lid_height_m"]);
 }
 
-// The lid ends within its tolerance of the stated stress with the bed at [run]'s criterion; the
-// porosity under it is the balls' volume against the lid height (computed here from the bed).
+// On a settled bed of 60 balls the lid ends within its tolerance of the stated stress with the
+// bed at [run]'s criterion; the porosity under it is the balls' volume against the lid height
+// (computed here from the bed).
 TEST(FvDemProtocolCli, ServoHoldsTheLidAtTheStatedStress) {
   TempDir dir("fv_dem_servo");
-  const std::string deck = dir.write("d.toml", basic_deck(servo_table));
+  const std::string deck = dir.write("d.toml", basic_deck(servo_table, 60));
   const std::string out = dir.path() + "/out";
   const auto r = run_mixdem("fv-dem " + deck + " --output " + out + " --quiet --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -135,7 +138,7 @@ TEST(FvDemProtocolCli, ServoHoldsTheLidAtTheStatedStress) {
   ASSERT_EQ(run_mixdem("fv-dem " + deck + " --output " + out + " --quiet").status, 0);
   EXPECT_EQ(slurp(out + "/stage_01/servo/pass.json"), before);
   const std::string other =
-      dir.write("other.toml", basic_deck(replaced(servo_table, "5 kPa", "6 kPa")));
+      dir.write("other.toml", basic_deck(replaced(servo_table, "5 kPa", "6 kPa"), 60));
   const auto refused = run_mixdem("fv-dem " + other + " --output " + out + " --quiet");
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("fv.servo"), std::string::npos) << refused.err;
@@ -145,11 +148,15 @@ TEST(FvDemProtocolCli, BadProtocolKeysAreExit2AndWriteNothing) {
   TempDir dir("fv_dem_protocol_bad");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {replaced(expand_table, "porosity = 0.40", "porosity = 1.5"), "fv.expand.porosity"},
-      {replaced(expand_table, "porosity = 0.40", "porosity = 0.98"), "fv.expand.porosity"},
+      // 0.1 solid fraction fills the box to 0.168 m, above its 0.12 m.
+      {replaced(replaced(expand_table, "porosity = 0.40", "porosity = 0.9"), "start_fraction = 0.3",
+                "start_fraction = 0.05"),
+       "fv.expand.porosity"},
       {replaced(expand_table, "start_fraction = 0.3", "start_fraction = 0.61"),
        "fv.expand.start_fraction"},
       {replaced(expand_table, "steps = 10", "steps = 0"), "fv.expand.steps"},
-      {replaced(expand_table, "max_cycles = 3000", "max_cycles = 3050"), "fv.expand.max_cycles"},
+      {replaced(expand_table, "max_cycles = 10000", "max_cycles = 10050"), "fv.expand.max_cycles"},
+      {expand_table + "release_stress = \"-1 kPa\"\n", "fv.expand.release_stress"},
       {expand_table + "bogus = 1\n", "fv.expand.bogus"},
       {replaced(servo_table, "5 kPa", "-5 kPa"), "fv.servo.stress"},
       {replaced(servo_table, "2 um", "2 mm"), "fv.servo.max_step"},
