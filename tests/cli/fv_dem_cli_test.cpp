@@ -3,9 +3,7 @@
 // from the previous compacted bed, resume, the table read back by `vma --fv dem:<file>`, and bad
 // input refused with exit 2 before anything is written.
 #if defined(MIXDEM_WITH_DEM)
-#include "tests/support/run_mixdem.hpp"
-
-#include "tests/support/text_edit.hpp"
+#include "tests/cli/fv_dem_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,7 +13,7 @@
 #include <sstream>
 
 using mixdem::test::parse_json;
-using mixdem::test::regex_replaced;
+using mixdem::test::replaced;
 using mixdem::test::slurp;
 using mixdem::test::source_path;
 using mixdem::test::TempDir;
@@ -24,17 +22,11 @@ namespace fs = std::filesystem;
 
 namespace {
 mixdem::test::RunResult run_mixdem(const std::string& args) {
-  return mixdem::test::run_mixdem(args, "OMP_PROC_BIND=false OMP_NUM_THREADS=1");
+  return mixdem::test::run_fv_mixdem(args);
 }
 
 std::string tiny_deck() {
   return slurp(std::string(MIXDEM_SOURCE_DIR) + "/inputs/dem/fv_tiny.toml");
-}
-
-std::string replaced(const std::string& text, const std::string& pattern, const std::string& with) {
-  const std::string out = regex_replaced(text, pattern, with);
-  EXPECT_NE(out, text) << pattern;
-  return out;
 }
 
 // The data lines (not comments, not the header) of a particle CSV.

@@ -3,9 +3,7 @@
 // computed here from the deck), [fv.servo] holds its lid at the stated stress, and bad protocol
 // keys are exit 2 with nothing written.
 #if defined(MIXDEM_WITH_DEM)
-#include "tests/support/run_mixdem.hpp"
-
-#include "tests/support/text_edit.hpp"
+#include "tests/cli/fv_dem_test_helpers.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,7 +13,7 @@
 #include <sstream>
 
 using mixdem::test::parse_json;
-using mixdem::test::regex_replaced;
+using mixdem::test::replaced;
 using mixdem::test::slurp;
 using mixdem::test::TempDir;
 
@@ -26,13 +24,7 @@ namespace {
 constexpr double pi = 3.141592653589793238462643383279502884;
 
 mixdem::test::RunResult run_mixdem(const std::string& args) {
-  return mixdem::test::run_mixdem(args, "OMP_PROC_BIND=false OMP_NUM_THREADS=1");
-}
-
-std::string replaced(const std::string& text, const std::string& pattern, const std::string& with) {
-  const std::string out = regex_replaced(text, pattern, with);
-  EXPECT_NE(out, text) << pattern;
-  return out;
+  return mixdem::test::run_fv_mixdem(args);
 }
 
 // The tiny deck's basic model alone (`balls` balls of radii 2.375-4.75 mm, 50 x 50 mm floor, 3 mm
