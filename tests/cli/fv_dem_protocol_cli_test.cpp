@@ -102,6 +102,15 @@ TEST(FvDemProtocolCli, ExpansionFillsTheClosedBoxToItsTargetPorosity) {
   // The stage then settles the released bed under gravity; its row carries the pass.
   const nlohmann::json j = parse_json(r.out);
   EXPECT_EQ(j["stages"][0]["passes"]["expand"]["lid_height_m"], pass["lid_height_m"]);
+  // With the stage's own compaction gone (as if stopped before it) the pass alone holds the run:
+  // other [fv.expand] settings are refused by name.
+  fs::remove(out + "/stage_01/results.json");
+  fs::remove(out + "/stage_01/checkpoint.h5");
+  const std::string other =
+      dir.write("other.toml", basic_deck(replaced(expand_table, "0.40", "0.41")));
+  const auto refused = run_mixdem("fv-dem " + other + " --output " + out + " --quiet");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("fv.expand"), std::string::npos) << refused.err;
 }
 
 // On a settled bed of 60 balls the lid ends within its tolerance of the stated stress with the
@@ -125,15 +134,10 @@ TEST(FvDemProtocolCli, ServoHoldsTheLidAtTheStatedStress) {
   const double lid = pass["lid_height_m"].get<double>();
   EXPECT_NEAR(pass["porosity_under_lid"].get<double>(), 1.0 - solid / (0.05 * 0.05 * lid), 1e-12);
   EXPECT_NEAR(top, lid, 0.05 * 4.75e-3); // the lid rests on the highest balls (their overlap)
-  // Run again: the finished pass is read back, not run again; other settings are refused.
+  // Run again: the finished pass is read back, not run again.
   const std::string before = slurp(out + "/stage_01/servo/pass.json");
   ASSERT_EQ(run_mixdem("fv-dem " + deck + " --output " + out + " --quiet").status, 0);
   EXPECT_EQ(slurp(out + "/stage_01/servo/pass.json"), before);
-  const std::string other =
-      dir.write("other.toml", basic_deck(replaced(servo_table, "5 kPa", "6 kPa"), 60));
-  const auto refused = run_mixdem("fv-dem " + other + " --output " + out + " --quiet");
-  EXPECT_EQ(refused.status, 2);
-  EXPECT_NE(refused.err.find("fv.servo"), std::string::npos) << refused.err;
 }
 
 TEST(FvDemProtocolCli, BadProtocolKeysAreExit2AndWriteNothing) {
