@@ -165,4 +165,11 @@ TEST(LabOutputFolder, CalibrateSetsAsideAnEarlierCalibrationSlow) {
   ASSERT_EQ(r.status, 0) << r.err;
   expect_set_aside(out, {"calibration.toml", "calibration.json"});
   EXPECT_NE(test::slurp(out + "/calibration.toml").find("[[emod.temperature]]"), std::string::npos);
+  // The new calibration reads back as a deck's [emod] parameters, at the calibrated temperature.
+  const lab::EmodDeck back = lab::load_emod_deck(test::write_deck(
+      dir, test::regex_replaced(emod_deck_text, "\\[emod\\]\n",
+                                "[emod]\nparameters = \"" + out + "/calibration.toml\"\n")));
+  const lab::MasticAtTemperature& m = lab::mastic_at(back.emod, 294.26111, "--temperature");
+  EXPECT_NE(m.burgers.normal.maxwell_stiffness, 15108000.0); // the file's, not the deck's table
+  EXPECT_EQ(back.emod.parameters_file, out + "/calibration.toml");
 }
