@@ -1,5 +1,6 @@
 #include "host/dem/fv_deck.hpp"
 
+#include "host/dem/clump_deck.hpp"
 #include "host/dem/fv_passes.hpp"
 
 #include "math/error.hpp"
@@ -73,6 +74,32 @@ void read_stages(FvDeck& d, const io::DeckTable& fv) {
   }
 }
 
+// Expected solid volume of a stage: its balls' mean volumes, or for the basic model with [clumps]
+// the population's union volumes (each size class's count shared among the AI groups by their
+// proportions, a group's clumps by the mean of its templates scaled to the class's size).
+double stage_solid_volume(const FvDeck& d, std::size_t k) {
+  double v = 0.0;
+  if (k == 0 && d.pack.clumps) {
+    const ClumpSource& c = *d.pack.clumps;
+    for (const shape::SizeClass& s : c.population.sizes)
+      for (std::size_t g = 0; g < shape::ai_groups.size(); ++g) {
+        double sum = 0.0;
+        int n = 0;
+        for (std::size_t t = 0; t < c.templates.size(); ++t)
+          if (c.templates[t].group == static_cast<int>(g)) {
+            sum += d.pack.model.clump_shapes.at(t).volume *
+                   std::pow(s.size / c.templates[t].clump.sieve_size, 3);
+            ++n;
+          }
+        if (n > 0) v += s.count * c.population.group_proportions[g] * sum / n;
+      }
+    return v;
+  }
+  for (const SizeFraction& f : d.stages[k].fractions)
+    v += static_cast<double>(ball_count(f)) * mean_ball_volume(f.min_radius, f.max_radius);
+  return v;
+}
+
 // Each stage is generated above the previous bed, which is at least as high as its solid volume
 // packed at the densest random packing; a stage that cannot fit even then is bad input now, not
 // an error after hours of running.
@@ -82,11 +109,10 @@ void check_stages_fit(const FvDeck& d) {
   const double fill = d.pack.particles.generation.solid_fraction.value_or(max_random_fill);
   double below = 0.0; // solid volume of the previous stages
   for (std::size_t k = 0; k < d.stages.size(); ++k) {
-    double added = 0.0, largest = 0.0;
-    for (const SizeFraction& f : d.stages[k].fractions) {
-      added += static_cast<double>(ball_count(f)) * mean_ball_volume(f.min_radius, f.max_radius);
+    const double added = stage_solid_volume(d, k);
+    double largest = 0.0;
+    for (const SizeFraction& f : d.stages[k].fractions)
       largest = std::max(largest, f.max_radius);
-    }
     const double needed = below / (floor_area * densest_solid_fraction) +
                           std::max(added / (floor_area * fill), 2.0 * largest);
     if (needed > box.z)
@@ -102,10 +128,7 @@ void check_stages_fit(const FvDeck& d) {
     if (d.pack.measure.random_count < 1)
       throw InputError("measure.random_count",
                        "fv.porosity = \"spheres\" needs random measurement spheres (Table 5-10)");
-    double basic = 0.0;
-    for (const SizeFraction& f : d.stages.front().fractions)
-      basic += static_cast<double>(ball_count(f)) * mean_ball_volume(f.min_radius, f.max_radius);
-    const double lowest = basic / (floor_area * densest_solid_fraction);
+    const double lowest = stage_solid_volume(d, 0) / (floor_area * densest_solid_fraction);
     if (2.0 * (radius + d.sphere_clearance) > std::min({box.x, box.y, lowest}))
       throw InputError("measure.random_radius",
                        fmt::format("spheres of radius {:g} m, {:g} m clear of the walls "
@@ -115,14 +138,39 @@ void check_stages_fit(const FvDeck& d) {
   }
 }
 
+// With [clumps] the basic model is the clump population (seed 9.2.2) and nothing else: the clump
+// poses are not carried from one stage's bed into the next, so later stages and the passes that
+// restart a stage from a particle file are refused by the key that asks for them.
+void check_clump_basic_model(const FvDeck& d) {
+  const ClumpSource& c = *d.pack.clumps;
+  if (c.each_group)
+    throw InputError("clumps.each_group", "fv-dem runs one population; give clumps.group or "
+                                          "[clumps.angularity] and run the deck once per group");
+  if (d.stages.size() > 1)
+    throw InputError("particles.smallest_sieve",
+                     fmt::format("with [clumps] fv-dem runs the basic model only: set it to "
+                                 "fv.basic_sieve ({} mm), got {} mm (later stages with clumps are "
+                                 "not supported)",
+                                 mix::format_opening(d.basic_sieve_mm),
+                                 mix::format_opening(d.finest_sieve_mm)));
+  if (d.densify) throw InputError("fv.densify", "not supported with [clumps]");
+  if (d.expand) throw InputError("fv.expand", "not supported with [clumps]");
+  if (d.servo) throw InputError("fv.servo", "not supported with [clumps]");
+  const double lo = d.basic_sieve_mm, hi = d.sieves_mm.front();
+  for (const shape::SizeClass& s : c.population.sizes)
+    if (s.size * 1e3 < lo * (1.0 - 1e-9) || s.size * 1e3 > hi * (1.0 + 1e-9))
+      throw InputError("clumps.size.size",
+                       fmt::format("{} mm lies outside the basic model's fractions ({} to {} mm)",
+                                   mix::format_opening(s.size * 1e3), mix::format_opening(lo),
+                                   mix::format_opening(hi)));
+}
+
 } // namespace
 
 FvDeck parse_fv_deck(const std::string& text, const std::string& name) {
   const io::DeckTable root = io::parse_deck(text, name);
   FvDeck d;
   d.pack = read_pack_deck(root);
-  if (d.pack.clumps)
-    throw InputError("clumps", "fv-dem packs balls; clumps are not supported in its stages yet");
   if (d.pack.particles.file || d.pack.particles.fractions.empty())
     throw InputError("particles", "fv-dem generates its stages from a gradation: give "
                                   "particles.sieves, passing and smallest_sieve, not a file");
@@ -187,6 +235,7 @@ FvDeck parse_fv_deck(const std::string& text, const std::string& name) {
           : mix::classify_by_pdc(g, d.nmps_mm).type;
   root.finish();
   read_stages(d, fv);
+  if (d.pack.clumps) check_clump_basic_model(d);
   check_stages_fit(d);
   if (d.expand && expansion_lid_height(d) > d.pack.box.size.z)
     throw InputError("fv.expand.porosity",

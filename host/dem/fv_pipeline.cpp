@@ -1,11 +1,13 @@
 #include "host/dem/fv_pipeline.hpp"
 
 #include "host/dem/bed_surface.hpp"
+#include "host/dem/clump_deck.hpp"
 #include "host/dem/fv_passes.hpp"
 #include "host/dem/measurement.hpp"
 #include "host/dem/pack_run.hpp"
 #include "host/dem/particle_csv.hpp"
 #include "host/dem/restart_model.hpp"
+#include "host/dem/simulation.hpp"
 #include "host/io/atomic_file.hpp"
 #include "host/io/line_plot.hpp"
 #include "math/error.hpp"
@@ -37,6 +39,13 @@ double solid_volume_of(const ParticleSet& p) {
   for (double r : p.radius)
     v += 4.0 / 3.0 * pi * r * r * r;
   return v;
+}
+
+// A stage's compacted bed. particles.csv lists a clump's pebbles as plain balls, so a clump bed
+// comes from the stage's final checkpoint, which keeps the clump poses that union volumes need.
+ParticleSet stage_bed(const FvDeck& d, const fs::path& dir) {
+  if (d.pack.clumps) return Simulation::restart((dir / "checkpoint.h5").string()).particles();
+  return read_particle_csv((dir / "particles.csv").string(), d.pack.ball_material);
 }
 
 std::string opening(double mm) {
@@ -81,13 +90,14 @@ StageMeasure measure_stage(const FvDeck& d, std::size_t k, const fs::path& dir, 
                            std::size_t balls_before, std::uint64_t measure_seed) {
   const nlohmann::json run =
       nlohmann::json::parse(mix::read_text_file((dir / "results.json").string()));
-  const ParticleSet bed = read_particle_csv((dir / "particles.csv").string(), d.pack.ball_material);
+  const ParticleSet bed = stage_bed(d, dir);
   const math::Vec3 box = d.pack.box.size;
   const double largest = *std::max_element(bed.radius.begin(), bed.radius.end());
   const double highest = bed_height(bed, 0.0);
   const double mean_top = mean_top_height(bed, box.x, box.y, 2.0 * largest);
   const double height = d.bed_height == BedHeightRule::MeanTop ? mean_top : highest;
-  const double solid = solid_volume_of(bed);
+  // Clumps by their union volume: their pebbles overlap by design.
+  const double solid = d.pack.clumps ? solid_volume(d.pack.model, bed) : solid_volume_of(bed);
   const double total = box.x * box.y * height;
   const double bulk = 1.0 - solid / total;
 
@@ -131,7 +141,8 @@ StageMeasure measure_stage(const FvDeck& d, std::size_t k, const fs::path& dir, 
             d.pack.measure.random_count > 0 ? nlohmann::json(sphere_mean) : nlohmann::json()},
            {"porosity_bulk", bulk},
            {"measurement_spheres", spheres},
-           {"coordination_number", run["coordination_number"]},
+           {"coordination_number",
+            d.pack.clumps ? run["body_coordination_number"] : run["coordination_number"]},
            {"mean_contact_force_n", run["mean_contact_force_n"]},
            {"ball_hiding", run["ball_hiding"]},
            {"cycles", run["cycles"]},
@@ -139,6 +150,11 @@ StageMeasure measure_stage(const FvDeck& d, std::size_t k, const fs::path& dir, 
            {"unbalanced_ratio", run["unbalanced_ratio"]},
            {"run_s", run["timings"]["total_s"]},
            {"directory", dir.string()}};
+  if (d.pack.clumps) {
+    m.row["clumps"] = bed.clumps.size();
+    m.row["clump_angularity_index"] = run["clump_angularity_index"];
+    m.row["pebble_coordination_number"] = run["coordination_number"];
+  }
   return m;
 }
 
@@ -174,7 +190,10 @@ bool run_stages(const FvDeck& d, const fs::path& dir, int r, const FvRunOptions&
     s.particles.file = (stage_dir / "input.csv").string();
     s.output.directory = stage_dir.string();
     const bool expand = k == 0 && d.expand;
-    if (!fs::exists(*s.particles.file)) {
+    if (d.pack.clumps) { // the basic model is the [clumps] population alone, seeded per repeat
+      s.particles.file.reset();
+      s.clumps->population.seed += static_cast<std::uint64_t>(r);
+    } else if (!fs::exists(*s.particles.file)) {
       const std::uint64_t seed = particle_seed * 1000 + k;
       const ParticleSet input = expand ? expansion_start(d, seed) : stage_input(d, k, below, seed);
       fs::create_directories(stage_dir);
@@ -217,7 +236,7 @@ bool run_stages(const FvDeck& d, const fs::path& dir, int r, const FvRunOptions&
     out.push_back(measure_stage(d, k, stage_dir, solid_before, below.size(), measure_seed));
     out.back().row["passes"] = passes;
     solid_before = out.back().row["solid_volume_m3"].get<double>();
-    below = read_particle_csv((stage_dir / "particles.csv").string(), d.pack.ball_material);
+    below = stage_bed(d, stage_dir);
   }
   return true;
 }
