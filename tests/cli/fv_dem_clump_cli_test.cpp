@@ -1,4 +1,4 @@
-// `mixdem fv-dem` with a [clumps] basic model (inputs/dem/fv_angularity_quick.toml cut to 1000
+// `mixdem fv-dem` with a [clumps] basic model (inputs/dem/fv_angularity_quick.toml cut to 15000
 // cycles and a one-template library, so the bed's clumps all have one known union volume): f_v by
 // eq. (5.9) from the measured porosity, the bed's solid volume as the clumps' union volumes (not
 // their pebbles' summed volumes), measurement spheres counting a clump's pebbles once, and the
@@ -66,7 +66,7 @@ struct ClumpDir {
     std::string text =
         slurp(std::string(MIXDEM_SOURCE_DIR) + "/inputs/dem/fv_angularity_quick.toml");
     text = replaced(text, "\"\\.\\./clumps/library\\.toml\"", "\"library.toml\"");
-    deck = replaced(text, "max_cycles = 30000", "max_cycles = 1000");
+    deck = replaced(text, "max_cycles = 600000", "max_cycles = 15000");
   }
   mixdem::test::RunResult run(const std::string& text, const std::string& args = "") {
     return mixdem::test::run_fv_mixdem("fv-dem " + dir.write("d.toml", text) + " --output " +
@@ -110,7 +110,7 @@ TEST(FvDemClumpCli, BasicModelFvFromTheUnionPorosity) {
     const double solid_in = (1.0 - m["porosity"].get<double>()) * 4.0 / 3.0 * pi * R * R * R;
     EXPECT_LE(solid_in, sum * (1.0 + 1e-9));
     smaller = smaller || solid_in < 0.98 * sum;
-    mean += m["porosity"].get<double>() / 3.0;
+    mean += m["porosity"].get<double>() / 8.0; // measure.random_count
   }
   EXPECT_TRUE(smaller);
   // f_v of the basic model by eq. (5.9) from the spheres' mean porosity (fv.porosity = spheres).
@@ -120,6 +120,11 @@ TEST(FvDemClumpCli, BasicModelFvFromTheUnionPorosity) {
   EXPECT_DOUBLE_EQ(j["fv"]["12.5"].get<double>(), s["fv"].get<double>());
   EXPECT_DOUBLE_EQ(j["fv"]["9.5"].get<double>(), -1.0); // eq. (5.10) below the basic model
   EXPECT_DOUBLE_EQ(s["clump_angularity_index"].get<double>(), 458.0);
+  // Coordination per clump (touching clumps), not per pebble: at 15000 cycles the clumps touch.
+  const nlohmann::json run = parse_json(slurp(c.dir.path() + "/out/stage_01/results.json"));
+  EXPECT_EQ(s["coordination_number"], run["body_coordination_number"]);
+  EXPECT_EQ(s["pebble_coordination_number"], run["coordination_number"]);
+  EXPECT_GT(s["coordination_number"].get<double>(), s["pebble_coordination_number"].get<double>());
 }
 
 TEST(FvDemClumpCli, StillRefusedCombinationsAreExit2AndWriteNothing) {
