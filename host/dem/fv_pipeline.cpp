@@ -366,11 +366,14 @@ FvResult run_fv_pipeline(const FvDeck& d, const FvRunOptions& o) {
       stages.push_back(m[k].row);
     }
     const std::vector<mix::FvEntry> entries = fv_entries(d, fv_runs.back());
-    j["repeats"].push_back({{"repeat", r + 1},
-                            {"particles_seed", d.pack.particles.generation.seed + r},
-                            {"measure_seed", d.pack.measure.random_seed + r},
-                            {"stages", stages},
-                            {"fv", by_sieve(entries)}});
+    j["repeats"].push_back(
+        {{"repeat", r + 1},
+         {"particles_seed", d.pack.particles.generation.seed + r},
+         {"measure_seed", d.pack.measure.random_seed + r},
+         {"clumps_seed",
+          d.pack.clumps ? nlohmann::json(d.pack.clumps->population.seed + r) : nlohmann::json()},
+         {"stages", stages},
+         {"fv", by_sieve(entries)}});
     if (o.repeat > 1) io::write_file_atomically((dir / "stages.csv").string(), stage_csv(stages));
   }
   j["complete"] = true;

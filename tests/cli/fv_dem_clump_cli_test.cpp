@@ -83,6 +83,7 @@ TEST(FvDemClumpCli, BasicModelFvFromTheUnionPorosity) {
   ASSERT_EQ(j["stages"].size(), 1u);
   const auto& s = j["stages"][0];
   EXPECT_EQ(s["clumps"].get<int>(), clump_count);
+  EXPECT_EQ(j["repeats"][0]["clumps_seed"].get<int>(), 11); // the deck's clumps.seed
   // The solid is the clumps' union volume: 64 copies of the one template at its own size (1e-8
   // relative: the template file's 9 digits); the pebbles summed as balls overlap and exceed it.
   const double solid = s["solid_volume_m3"];
