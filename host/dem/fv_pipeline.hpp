@@ -8,6 +8,8 @@
 // checkpoint. After each stage: bed height (FvDeck::bed_height), total volume, porosity in random
 // measurement spheres and in bulk, coordination, mean contact force, ball hiding; then f_v by
 // eq. (5.12) and f_s by eq. (5.19) (mixdesign/fv_from_packing.hpp).
+// With [clumps] the basic model is the clump population alone (fv_deck.cpp refuses later stages),
+// measured by the clumps' union volumes and touching clumps per clump.
 #include "host/dem/fv_deck.hpp"
 
 #include <nlohmann/json.hpp>
