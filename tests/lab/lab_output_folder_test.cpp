@@ -163,6 +163,8 @@ TEST(LabOutputFolder, CalibrateSetsAsideAnEarlierCalibrationSlow) {
       test::run_mixdem("emod calibrate '" + test::write_deck(dir, fast) + "' --output '" + out +
                        "' --temperature 70F --max-tests 1");
   ASSERT_EQ(r.status, 0) << r.err;
+  // The planted calibration.json is no calibration: none of it is kept, and the user is told.
+  EXPECT_NE(r.err.find("cannot read the earlier calibration"), std::string::npos) << r.err;
   expect_set_aside(out, {"calibration.toml", "calibration.json"});
   EXPECT_NE(test::slurp(out + "/calibration.toml").find("[[emod.temperature]]"), std::string::npos);
   // The new calibration reads back as a deck's [emod] parameters, at the calibrated temperature.

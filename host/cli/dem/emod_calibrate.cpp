@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 
@@ -61,7 +62,7 @@ using Calibrated = std::pair<lab::TemperatureCalibration, nlohmann::json>; // an
 
 // The temperatures an earlier run in `dir` calibrated against the same data at the same
 // frequency, less those this run calibrates again: a grid calibrated one temperature at a time
-// keeps them in calibration.toml and calibration.json.
+// keeps them in calibration.toml and calibration.json. An unreadable one keeps none.
 std::vector<Calibrated> earlier_calibrations(const std::filesystem::path& dir,
                                              const std::string& data, double frequency_hz,
                                              const std::vector<double>& temps) {
@@ -81,10 +82,13 @@ std::vector<Calibrated> earlier_calibrations(const std::filesystem::path& dir,
         out.emplace_back(std::move(c), row);
     }
   } catch (const std::exception& e) {
-    throw InputError("output.directory",
-                     fmt::format("cannot read the earlier calibration '{}' ({}): delete it to "
-                                 "start afresh",
-                                 file.string(), e.what()));
+    // Set aside with the rest of the earlier run's files (previous/), not lost: only its
+    // temperatures are not kept.
+    std::fprintf(stderr,
+                 "mixdem: warning: cannot read the earlier calibration '%s' (%s): none of its "
+                 "temperatures is kept\n",
+                 file.string().c_str(), e.what());
+    out.clear();
   }
   return out;
 }
