@@ -63,9 +63,11 @@ void ResultsTable::add(nlohmann::json row) {
   write();
 }
 
+// The CSV first: results.json is the table a resumed run reads, so once it holds a condition the
+// CSV does too, whenever a signal stops the run.
 void ResultsTable::write() const {
-  io::write_file_atomically((m_dir / "results.json").string(), m_json.dump(2) + "\n");
   io::write_file_atomically((m_dir / "results.csv").string(), m_csv(m_json["results"]));
+  io::write_file_atomically((m_dir / "results.json").string(), m_json.dump(2) + "\n");
 }
 
 } // namespace mixdem::lab
